@@ -2,6 +2,9 @@ helix_library(cli
   SOURCES
     common.cpp
     progress.cpp
+    simulate_run.cpp
+    process_run.cpp
+    verb_demo.cpp
     verb_scenes.cpp
     verb_simulate.cpp
     verb_process.cpp

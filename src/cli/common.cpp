@@ -24,6 +24,8 @@ int run_verb(const std::string& verb, const std::function<int()>& body) {
   }
 }
 
-void print_json(const nlohmann::json& j) { fmt::print("{}\n", j.dump(2)); }
+void print_json(const nlohmann::json& j) {
+  fmt::print("{}\n", j.dump(2));
+}
 
 }  // namespace helix::cli

@@ -39,10 +39,14 @@ void add_param_flags(CLI::App& app, Options& o, const ParamTable<Options>& table
                                     ? ""
                                     : ", " + describe_range(s);
             std::string def;
-            if constexpr (std::is_same_v<V, std::string>) def = o.*m;
-            else if constexpr (std::is_same_v<V, double>) def = format_number(o.*m);
-            else def = std::to_string(o.*m);
-            auto* opt = app.add_option("--" + s.flag, o.*m, help + " (default " + def + range + ")");
+            if constexpr (std::is_same_v<V, std::string>)
+              def = o.*m;
+            else if constexpr (std::is_same_v<V, double>)
+              def = format_number(o.*m);
+            else
+              def = std::to_string(o.*m);
+            auto* opt =
+                app.add_option("--" + s.flag, o.*m, help + " (default " + def + range + ")");
             if (!s.unit.empty()) opt->type_name(s.unit);
             if (s.kind == ParamKind::choice) opt->check(CLI::IsMember(s.choices));
             if (!group.empty()) opt->group(group);

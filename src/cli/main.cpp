@@ -1,7 +1,8 @@
 /// helixscan: one application for the helical-scanning 3D laser rangefinder (SPEC §8).
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
 
 #include "cli/verbs.hpp"
 
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
 
   helix::cli::VerbResult result;
   // Verbs register here, one line each.
+  helix::cli::add_demo_verb(app, result);
   helix::cli::add_scenes_verb(app, result);
   helix::cli::add_simulate_verb(app, result);
   helix::cli::add_process_verb(app, result);

@@ -48,7 +48,9 @@ void write_recording_from(const io::RawScan& scan, const std::string& output) {
   writer.close();
 }
 
-std::string describe(std::size_t n, const char* what) { return fmt::format("{} {}", n, what); }
+std::string describe(std::size_t n, const char* what) {
+  return fmt::format("{} {}", n, what);
+}
 
 int run_convert(const ConvertArgs& args) {
   const std::string ext = io::lower_extension(args.output);
@@ -60,7 +62,8 @@ int run_convert(const ConvertArgs& args) {
 
   if (in_format == io::FileFormat::ply) {
     if (!is_cloud_extension(ext))
-      throw Error::usage(args.output, "a PLY converts to .ply, .obj, .pcd, .xyz or .csv, not ." + ext);
+      throw Error::usage(args.output,
+                         "a PLY converts to .ply, .obj, .pcd, .xyz or .csv, not ." + ext);
     const io::PointCloud cloud = io::cloud_from_ply(io::read_ply(args.input));
     io::write_cloud(args.output, cloud, {args.ascii});
     fmt::print("{} → {}: {}, {}\n", args.input, args.output, describe(cloud.size(), "points"),

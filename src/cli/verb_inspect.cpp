@@ -184,7 +184,8 @@ void print_text(const nlohmann::json& s) {
              s["range_mm"][1].get<double>());
   fmt::print("E2 angle        {:.6f} .. {:.6f} deg\n", s["e2_deg"][0].get<double>(),
              s["e2_deg"][1].get<double>());
-  fmt::print("amplitude       {} .. {}\n", s["amplitude"][0].get<int>(), s["amplitude"][1].get<int>());
+  fmt::print("amplitude       {} .. {}\n", s["amplitude"][0].get<int>(),
+             s["amplitude"][1].get<int>());
   fmt::print("tours           {}\n", s.at("tours").get<std::uint64_t>());
   fmt::print("jumps           {} (largest {} counts; Eq. 3.20 with 6152 counts/rev)\n",
              s.at("jumps").get<std::uint64_t>(), s.at("max_jump_counts").get<std::uint32_t>());
@@ -241,9 +242,10 @@ int inspect(const InspectOptions& o) {
     throw Error::input(o.file,
                        "not a file helixscan reads: expected a .hxs recording, the "
                        "thesis' acquisition text or PLY");
-  const nlohmann::json summary = format == io::FileFormat::ply
-                                     ? ply_summary(io::read_ply(o.file), o.file)
-                                     : text_summary(io::read_thesis_text(o.file, default_rig_profile()), o.file);
+  const nlohmann::json summary =
+      format == io::FileFormat::ply
+          ? ply_summary(io::read_ply(o.file), o.file)
+          : text_summary(io::read_thesis_text(o.file, default_rig_profile()), o.file);
   if (o.json)
     print_json(summary);
   else if (format == io::FileFormat::ply)

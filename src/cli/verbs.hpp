@@ -11,6 +11,7 @@ struct VerbResult {
 };
 
 // One line per verb, in the order `helixscan --help` lists them.
+void add_demo_verb(CLI::App& app, VerbResult& result);
 void add_scenes_verb(CLI::App& app, VerbResult& result);
 void add_simulate_verb(CLI::App& app, VerbResult& result);
 void add_process_verb(CLI::App& app, VerbResult& result);

@@ -7,3 +7,7 @@ endforeach()
 helix_test(test_simulate SOURCES test_simulate.cpp LIBS helix_io helix_scene nlohmann_json::nlohmann_json)
 target_compile_definitions(test_simulate PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_simulate helixscan)
+helix_test(test_end_to_end SOURCES test_end_to_end.cpp
+  LIBS helix_io helix_scene helix_process nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(test_end_to_end PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_end_to_end helixscan)

@@ -1,44 +1,20 @@
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "cli/cli_run.hpp"
 #include "device/sim/scene/truth.hpp"
 #include "io/hxs_reader.hpp"
 
 namespace helix {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using test::CliRun;
+using test::helixscan;
+using test::slurp;
 
 std::string temp(const std::string& name) {
   return ::testing::TempDir() + "simulate-" + name;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-CliRun helixscan(const std::string& args) {
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = temp(name + ".out"), err = temp(name + ".err");
-  const std::string cmd = std::string(HELIXSCAN_BIN) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
 }
 
 TEST(Simulate, RecordsAScanWithTruthAndSummary) {

@@ -1,0 +1,77 @@
+/// `helixscan demo [--scene NAME] [-o DIR]`: the embedded default — a chapter-4 scene scanned on
+/// the virtual rig, then processed, with every output in one folder (SPEC §8).
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "cli/common.hpp"
+#include "cli/process_run.hpp"
+#include "cli/simulate_run.hpp"
+#include "cli/verbs.hpp"
+#include "core/error.hpp"
+
+namespace helix::cli {
+
+namespace {
+
+struct DemoRequest {
+  std::string output_dir = "helixscan-demo";
+  bool json = false;
+  SimulateRequest simulate;
+  ProcessRequest process;
+};
+
+int run_demo(DemoRequest& d) {
+  const std::filesystem::path dir(d.output_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error::device(d.output_dir, "cannot create the output folder: " + ec.message());
+
+  d.simulate.output = (dir / "scan.hxs").string();
+  d.simulate.truth = (dir / "scan.truth").string();
+  const nlohmann::json simulated = run_simulation(d.simulate);
+
+  // The recording carries the rig profile it was simulated with.
+  d.process.input = d.simulate.output;
+  d.process.output_dir = d.output_dir;
+  const nlohmann::ordered_json report = run_processing(d.process);
+
+  if (d.json) {
+    print_json({{"scene", d.simulate.scene}, {"simulate", simulated}, {"process", report}});
+    return 0;
+  }
+  fmt::print("{}\n{}\n", describe_simulation(simulated), describe_processing(report));
+  fmt::print(
+      "\nOpen {} in CloudCompare, MeshLab or Open3D; {} says what was found.\n"
+      "Other scenes: helixscan scenes; then helixscan demo --scene NAME -o DIR.\n",
+      report.at("outputs").at("points").get<std::string>(),
+      report.at("outputs").at("report").get<std::string>());
+  return 0;
+}
+
+}  // namespace
+
+void add_demo_verb(CLI::App& app, VerbResult& result) {
+  auto d = std::make_shared<DemoRequest>();
+  d->simulate.scene = "two-objects";
+  CLI::App* cmd = app.add_subcommand(
+      "demo",
+      "The embedded default: scan a built-in scene on the virtual rig, process it, and write the "
+      "recording, its ground truth, report.json, the point cloud and preprocessed.txt into DIR");
+  cmd->add_option("--scene", d->simulate.scene, "built-in scene (helixscan scenes) or scene file")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", d->output_dir, "output folder (created if missing)")
+      ->capture_default_str();
+  cmd->add_flag("--json", d->json,
+                "print {scene, simulate: the simulate summary, process: the report} as JSON");
+  add_simulation_flags(*cmd, d->simulate);
+  add_processing_flags(*cmd, d->process, /*with_rig=*/false);
+  cmd->callback([&result, d, cmd] {
+    d->simulate.sampling_time_given = cmd->count("--sampling-time") > 0;
+    result.exit_code = run_verb("demo", [&] { return run_demo(*d); });
+  });
+}
+
+}  // namespace helix::cli
