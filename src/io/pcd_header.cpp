@@ -18,26 +18,9 @@ constexpr std::size_t kMaxCount = 1 << 20;         // elements of one field
 constexpr std::size_t kMaxRecordBytes = 1 << 24;   // bytes of one point
 constexpr std::size_t kMaxDimension = 1ull << 40;  // width, height, points
 
-std::vector<std::string_view> split_blanks(std::string_view line) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && text::is_blank(line[i])) ++i;
-    std::size_t j = i;
-    while (j < line.size() && !text::is_blank(line[j])) ++j;
-    if (j > i) words.push_back(line.substr(i, j - i));
-    i = j;
-  }
-  return words;
-}
-
-[[noreturn]] void fail_at(const std::string& name, std::size_t line, const std::string& what) {
-  throw Error::input(text::where_line(name, line), what);
-}
-
-std::string quoted(std::string_view s) {
-  return text::quote_token(s.data(), s.data() + s.size());
-}
+using text::fail_at;
+using text::quoted;
+using text::split_blanks;
 
 std::size_t parse_size(std::string_view word, std::size_t max, const std::string& name,
                        std::size_t line, const char* what) {

@@ -27,26 +27,9 @@ std::optional<PlyType> type_from_name(std::string_view s) {
   return std::nullopt;
 }
 
-std::vector<std::string_view> split_blanks(std::string_view line) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && text::is_blank(line[i])) ++i;
-    std::size_t j = i;
-    while (j < line.size() && !text::is_blank(line[j])) ++j;
-    if (j > i) words.push_back(line.substr(i, j - i));
-    i = j;
-  }
-  return words;
-}
-
-[[noreturn]] void fail_at(const std::string& name, std::size_t line, const std::string& what) {
-  throw Error::input(text::where_line(name, line), what);
-}
-
-std::string quoted(std::string_view s) {
-  return text::quote_token(s.data(), s.data() + s.size());
-}
+using text::fail_at;
+using text::quoted;
+using text::split_blanks;
 
 }  // namespace
 

@@ -9,6 +9,9 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
+
+#include "core/error.hpp"
 
 namespace helix::io::text {
 
@@ -113,6 +116,31 @@ int count_tokens(const char* p, const char* end);
 /// "name:line", the `where` of an Error about a text line.
 inline std::string where_line(const std::string& name, std::size_t line) {
   return name + ":" + std::to_string(line);
+}
+
+/// Throws the input error "name:line: what".
+[[noreturn]] inline void fail_at(const std::string& name, std::size_t line,
+                                 const std::string& what) {
+  throw Error::input(where_line(name, line), what);
+}
+
+/// The blank-separated words of a header line (PLY, PCD).
+inline std::vector<std::string_view> split_blanks(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_blank(line[i])) ++i;
+    std::size_t j = i;
+    while (j < line.size() && !is_blank(line[j])) ++j;
+    if (j > i) words.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return words;
+}
+
+/// `quote_token` of a whole word.
+inline std::string quoted(std::string_view s) {
+  return quote_token(s.data(), s.data() + s.size());
 }
 
 /// Appends `value` formatted by to_chars: fixed decimals, significant digits (%g-like), the
