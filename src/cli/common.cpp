@@ -9,6 +9,8 @@
 
 namespace helix::cli {
 
+std::string help_number(double v) { return fmt::format("{:.6g}", v); }
+
 int run_verb(const std::string& verb, const std::function<int()>& body) {
   try {
     return body();

@@ -14,6 +14,9 @@ namespace helix::cli {
 /// (2 usage, 3 input, 4 device/I/O). Anything else unexpected is reported as exit 4.
 int run_verb(const std::string& verb, const std::function<int()>& body);
 
+/// A default as the help shows it: six significant digits (33.3333, not 33.333333333333336).
+std::string help_number(double v);
+
 /// Adds one flag per table entry (`--flag`, `--no-flag` for booleans that default to true), with
 /// the unit, default and range in the help text. Values are range-checked by the table afterwards.
 template <class Options>
@@ -42,7 +45,7 @@ void add_param_flags(CLI::App& app, Options& o, const ParamTable<Options>& table
             if constexpr (std::is_same_v<V, std::string>)
               def = o.*m;
             else if constexpr (std::is_same_v<V, double>)
-              def = format_number(o.*m);
+              def = help_number(o.*m);
             else
               def = std::to_string(o.*m);
             auto* opt =

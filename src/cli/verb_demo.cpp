@@ -56,6 +56,17 @@ int run_demo(DemoRequest& d) {
 void add_demo_verb(CLI::App& app, VerbResult& result) {
   auto d = std::make_shared<DemoRequest>();
   d->simulate.scene = "two-objects";
+  // The acquisition of the thesis' case studies (chapter 4): mirror 100 °/min, scanner 450 °/s,
+  // 15 000 samples/s, buffer 800 000, callback threshold 1000, sampling time 10 s — which is a
+  // vertical range of 33.3° (2.4.10: 2° of beam per degree of mirror).
+  AcquisitionParams& p = d->simulate.params;
+  p.mirror_speed_deg_min = 100;
+  p.scanner_speed_deg_s = 450;
+  p.sample_rate_hz = 15000;
+  p.buffer_size_samples = 800000;
+  p.callback_threshold_samples = 1000;
+  p.vertical_range_deg = 100.0 / 3.0;
+  p.sampling_time_s = 10;
   CLI::App* cmd = app.add_subcommand(
       "demo",
       "The embedded default: scan a built-in scene on the virtual rig, process it, and write the "

@@ -114,11 +114,17 @@ TEST(EndToEnd, DemoWritesEveryOutputItNames) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j.at("scene"), "cylinder");
-  EXPECT_EQ(j.at("simulate").at("received"), 20000);
+  // The chapter-4 15 000 samples/s become 66 µs, 15 151.5 samples/s (2.4.6), for 2 s.
+  const double actual_hz = j.at("simulate").at("actual_sample_rate_hz");
+  EXPECT_NEAR(actual_hz, 1e6 / 66, 1e-6);
+  const std::uint64_t received = j.at("simulate").at("received");
+  EXPECT_NEAR(static_cast<double>(received), 2 * actual_hz, 1.5);
   EXPECT_EQ(j.at("simulate").at("dropped"), 0);
   EXPECT_EQ(j.at("process").at("schema"), "helixscan.report/1");
-  EXPECT_EQ(j.at("process").at("input").at("samples"), 20000);
+  EXPECT_EQ(j.at("process").at("input").at("samples"), received);
   EXPECT_GT(j.at("process").at("preprocess").at("points"), 10000);
+  EXPECT_EQ(j.at("simulate").at("requested_sample_rate_hz"), 15000.0);
+  EXPECT_EQ(j.at("simulate").at("sampling_time_s"), 2.0);
   for (const auto& [name, path] : j.at("process").at("outputs").items())
     EXPECT_GT(std::filesystem::file_size(path.get<std::string>()), 100u) << name;
   EXPECT_TRUE(std::filesystem::exists(dir + "/scan.hxs"));
