@@ -1,12 +1,15 @@
 /// Samples/s of the as-fast-as-possible SimDevice (motors, warm-up, HSIF card, library layer,
-/// buffer), with a constant fake sensor so it measures the rig and not the scene optics; compared
-/// with the 50 000 samples/s the real sensor produces, and with the fake sensor alone. Rates are
-/// per CPU second (single-threaded; the shared machine makes wall time noisy).
+/// buffer): with the full sensor model of a built-in scene (footprint sub-rays, mixed pixels,
+/// glossy multipath, noise, warm-up, quantisation) on one core and on all cores, and with a
+/// constant fake sensor (the rig alone) as the baseline in the same process. Compared with the
+/// 50 000 samples/s the real sensor produces (x_real_sensor; issue 3 asks for ≥ 40 on one core).
 
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/scene/optics.hpp"
@@ -16,10 +19,9 @@ namespace {
 
 class ConstantSensor : public helix::sim::BeamSensor {
  public:
-  helix::sim::BeamReturn measure(const Eigen::Vector3d&, const Eigen::Vector3d& d, double,
-                                 std::mt19937_64& rng) const override {
+  helix::sim::BeamReturn measure_beam(const helix::sim::Beam& beam) const override {
     helix::sim::BeamReturn r;
-    r.range_m = 3.0 + 1e-3 * d.y() + 1e-12 * static_cast<double>(rng() & 1);
+    r.range_m = 3.0 + 1e-3 * beam.direction.y() + 1e-12 * static_cast<double>(beam.noise_key & 1);
     r.amplitude = 120;
     r.surface_id = 0;
     r.true_range_m = 3.0;
@@ -29,7 +31,32 @@ class ConstantSensor : public helix::sim::BeamSensor {
 
 constexpr double kSensorRate = 50000.0;  // the AccuRange + HSIF maximum (2.3.2)
 
-// One 20 s scan at the sensor's maximum rate (1 M samples), drained block by block.
+void set_rates(benchmark::State& state, std::uint64_t samples) {
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
+  state.counters["x_real_sensor"] =
+      benchmark::Counter(static_cast<double>(samples) / kSensorRate, benchmark::Counter::kIsRate);
+}
+
+std::uint64_t drain(const std::shared_ptr<const helix::sim::BeamSensor>& sensor,
+                    const helix::AcquisitionParams& p, int threads) {
+  helix::sim::SimOptions o;
+  o.threads = threads;
+  helix::sim::SimDevice dev(sensor, helix::default_rig_profile(), o);
+  dev.open();
+  dev.configure(p);
+  dev.start();
+  helix::SampleBlock blk;
+  std::uint64_t samples = 0;
+  while (dev.read(blk, std::chrono::milliseconds(0))) {
+    samples += blk.samples.size();
+    benchmark::DoNotOptimize(blk.samples.data());
+  }
+  return samples;
+}
+
+// Baseline: one 20 s scan at the sensor's maximum rate (1 M samples) with the fake sensor, so it
+// measures the rig (motors, card, library, buffer) and not the scene optics.
 void BM_SimDeviceFast(benchmark::State& state) {
   auto sensor = std::make_shared<ConstantSensor>();
   helix::AcquisitionParams p;
@@ -37,49 +64,48 @@ void BM_SimDeviceFast(benchmark::State& state) {
   p.sampling_time_s = 20;
   p.callback_threshold_samples = state.range(0);
   std::uint64_t samples = 0;
-  for (auto _ : state) {
-    helix::sim::SimDevice dev(sensor, helix::default_rig_profile());
-    dev.open();
-    dev.configure(p);
-    dev.start();
-    helix::SampleBlock blk;
-    while (dev.read(blk, std::chrono::milliseconds(0))) {
-      samples += blk.samples.size();
-      benchmark::DoNotOptimize(blk.samples.data());
-    }
-  }
-  state.counters["samples_per_s"] =
-      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
-  state.counters["x_real_sensor"] =
-      benchmark::Counter(static_cast<double>(samples) / kSensorRate, benchmark::Counter::kIsRate);
+  for (auto _ : state) samples += drain(sensor, p, 1);
+  set_rates(state, samples);
 }
 BENCHMARK(BM_SimDeviceFast)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-// The whole virtual rig: the flat-board scene's optics (Embree, 8 footprint sub-rays) behind it.
-void BM_SimDeviceFlatBoard(benchmark::State& state) {
-  const helix::RigProfile rig = helix::default_rig_profile();
-  auto optics =
-      std::make_shared<helix::sim::Optics>(helix::sim::load_builtin_scene("flat-board"), rig);
+// The whole virtual rig with the full sensor model of a built-in scene: one helix over the
+// default 60° vertical range at 50 000 samples/s, the mirror at 450 °/min so the 4 s scan
+// (200 000 samples) covers floor, walls and ceiling. Argument: threads (0 = all cores).
+void BM_SimFullModel(benchmark::State& state, const char* scene) {
+  static std::map<std::string, std::shared_ptr<const helix::sim::Optics>> cache;
+  auto& optics = cache[scene];
+  if (!optics)
+    optics = std::make_shared<helix::sim::Optics>(helix::sim::load_builtin_scene(scene),
+                                                  helix::default_rig_profile());
   helix::AcquisitionParams p;
   p.sample_rate_hz = 50000;
-  p.sampling_time_s = 4;
+  p.mirror_speed_deg_min = 450;
+  p.sampling_time_s = helix::sampling_time_for_vertical_range_s(
+      p.vertical_range_deg, p.mirror_speed_deg_min, helix::default_rig_profile());
   std::uint64_t samples = 0;
-  for (auto _ : state) {
-    helix::sim::SimDevice dev(optics, rig);
-    dev.open();
-    dev.configure(p);
-    dev.start();
-    helix::SampleBlock blk;
-    while (dev.read(blk, std::chrono::milliseconds(0))) samples += blk.samples.size();
-  }
-  state.counters["samples_per_s"] =
-      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
-  state.counters["x_real_sensor"] =
-      benchmark::Counter(static_cast<double>(samples) / kSensorRate, benchmark::Counter::kIsRate);
+  for (auto _ : state) samples += drain(optics, p, static_cast<int>(state.range(0)));
+  set_rates(state, samples);
 }
-BENCHMARK(BM_SimDeviceFlatBoard)->Unit(benchmark::kMillisecond);
+// One core: per CPU second, as the baseline. All cores: per wall second (UseRealTime; the CPU
+// time of the main thread alone would overstate it), and one core the same way for the ratio.
+BENCHMARK_CAPTURE(BM_SimFullModel, flat_board, "flat-board")->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimFullModel, two_objects, "two-objects")
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimFullModel, corridor, "corridor")->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimFullModel, flat_board, "flat-board")
+    ->Arg(1)
+    ->Arg(0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimFullModel, corridor, "corridor")
+    ->Arg(1)
+    ->Arg(0)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
-// Baseline in the same process: the fake sensor alone, fired along the same number of beams.
+// The fake sensor alone, fired along the same number of beams.
 void BM_FakeSensorOnly(benchmark::State& state) {
   ConstantSensor sensor;
   std::mt19937_64 rng(1);

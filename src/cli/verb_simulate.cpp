@@ -166,6 +166,7 @@ int simulate(SimulateOptions& o) {
       {"truth", o.truth.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.truth)},
       {"device", dev.name()},
       {"seed", o.sim.seed},
+      {"threads", o.sim.threads},
       {"received", received},
       {"written", out.written()},
       {"dropped", dropped},
@@ -207,6 +208,7 @@ void add_simulate_verb(CLI::App& app, VerbResult& result) {
   cmd->add_option("--rig", o->rig, "rig profile: ar4000-helical (built in) or a JSON file");
   cmd->add_flag("--json", o->json, "end with a JSON summary on stdout");
   add_param_flags(*cmd, o->params, AcquisitionParams::params(), "Acquisition");
+  o->sim.threads = 0;  // as fast as the machine allows: every core (the samples are the same)
   add_param_flags(*cmd, o->sim, sim::SimOptions::params(), "Simulator");
   add_param_flags(*cmd, o->optics, sim::OpticsOptions::params(), "Sensor optics");
   cmd->callback([&result, o, cmd] {

@@ -16,11 +16,13 @@ class ConstantSensor : public sim::BeamSensor {
  public:
   explicit ConstantSensor(double range_m = 3.0, double noise_m = 0.0, std::uint8_t amplitude = 120)
       : range_m_(range_m), noise_m_(noise_m), amplitude_(amplitude) {}
-  sim::BeamReturn measure(const Eigen::Vector3d&, const Eigen::Vector3d&, double,
-                          std::mt19937_64& rng) const override {
+  sim::BeamReturn measure_beam(const sim::Beam& beam) const override {
     sim::BeamReturn r;
     r.range_m = range_m_;
-    if (noise_m_ > 0) r.range_m += std::normal_distribution<double>(0.0, noise_m_)(rng);
+    if (noise_m_ > 0) {
+      std::mt19937_64 rng(beam.noise_key);
+      r.range_m += std::normal_distribution<double>(0.0, noise_m_)(rng);
+    }
     r.amplitude = amplitude_;
     r.ambient = 10;
     r.surface_id = 0;
@@ -38,8 +40,9 @@ class ConstantSensor : public sim::BeamSensor {
 class BoxRoomSensor : public sim::BeamSensor {
  public:
   BoxRoomSensor(Eigen::Vector3d lo, Eigen::Vector3d hi) : lo_(lo), hi_(hi) {}
-  sim::BeamReturn measure(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, double,
-                          std::mt19937_64&) const override {
+  sim::BeamReturn measure_beam(const sim::Beam& beam) const override {
+    const Eigen::Vector3d& origin = beam.origin_m;
+    const Eigen::Vector3d& d = beam.direction;
     double best = std::numeric_limits<double>::infinity();
     int id = -1;
     for (int axis = 0; axis < 3; ++axis) {

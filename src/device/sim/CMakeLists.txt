@@ -9,4 +9,5 @@ helix_library(sim
     sim_rig.cpp
     sim_device.cpp
   PUBLIC_DEPS helix_device helix_hsif helix_scene helix_core Eigen3::Eigen Threads::Threads
+  PRIVATE_DEPS TBB::tbb
 )

@@ -25,7 +25,8 @@ RippleMotor::RippleMotor(double mean_speed_deg_s, double cycles_per_rev,
       harmonics_(std::move(harmonics)),
       drift_(drift),
       drift_period_s_(drift_period_s),
-      drift_phase_rad_(drift_phase_rad) {
+      drift_phase_rad_(drift_phase_rad),
+      cos_drift_phase_(std::cos(drift_phase_rad)) {
   // Cumulative G on the fine grid of ψ over one ripple period.
   std::vector<double> g(kFine + 1, 0.0);
   double prev = 1.0 / (1.0 + ripple(0.0));
@@ -85,7 +86,7 @@ double RippleMotor::ripple(double psi_rad) const {
 double RippleMotor::drift_integral(double t_s) const {
   if (drift_ == 0.0) return t_s;
   const double w = kTwoPi / drift_period_s_;
-  return t_s + drift_ / w * (std::cos(drift_phase_rad_) - std::cos(w * t_s + drift_phase_rad_));
+  return t_s + drift_ / w * (cos_drift_phase_ - std::cos(w * t_s + drift_phase_rad_));
 }
 
 double RippleMotor::inverse_g(double g) const {

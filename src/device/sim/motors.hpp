@@ -51,6 +51,7 @@ class RippleMotor {
   double drift_;
   double drift_period_s_;
   double drift_phase_rad_;
+  double cos_drift_phase_;  ///< cos β, the drift integral's constant term
   double norm_ = 1.0;
   double g_period_ = 0.0;        ///< G over one ripple period (2π · mean of 1/(1+r))
   double g_start_ = 0.0;         ///< G at the start angle

@@ -20,6 +20,9 @@ const ParamTable<SimOptions>& SimOptions::params() {
     t.boolean("track_encoders", "track-encoders", &S::track_encoders,
               "the library has tracked both encoders through an index pulse before sampling "
               "(off: positions count from the first sample until each index pulse)");
+    t.integer("threads", "threads", "", &S::threads, 0, 256,
+              "threads computing the sensor optics (0 = all cores); the samples are the same "
+              "for any count");
     return t;
   }();
   return table;

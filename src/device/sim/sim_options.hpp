@@ -16,6 +16,7 @@ struct SimOptions {
       0.0;                     ///< slow-consumer model: samples/s the reader takes; 0 = keeps up
   bool track_encoders = true;  ///< library tracked both index pulses before sampling
   bool keep_truth = false;     ///< record the ground truth of every sample (SimDevice::truth)
+  int threads = 1;  ///< threads measuring the optics (0 = all cores); never changes a sample
 
   static const ParamTable<SimOptions>& params();
 };

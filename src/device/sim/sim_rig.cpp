@@ -1,7 +1,12 @@
 #include "device/sim/sim_rig.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace helix::sim {
 
@@ -29,6 +34,11 @@ Phases draw_phases(std::int64_t seed) {
   return {360.0 * a, 2.0 * kPi * b, 2.0 * kPi * c};
 }
 }  // namespace
+
+struct SimRig::Workers {
+  explicit Workers(int threads) : arena(threads) {}
+  tbb::task_arena arena;
+};
 
 SimRig::SimRig(const BeamSensor& sensor, const RigProfile& rig, const AcquisitionParams& params,
                const SimOptions& options, hsif::Library& library)
@@ -74,43 +84,88 @@ SimRig::SimRig(const BeamSensor& sensor, const RigProfile& rig, const Acquisitio
   if (options_.keep_truth)
     truth_.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(total_, 1u << 24)));
   chunk_.reserve(card_.half_samples());
+  const int threads = options_.threads > 0
+                          ? options_.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads > 1) workers_ = std::make_unique<Workers>(threads);
   if (total_ == 0) finish();
 }
 
-HsifReading SimRig::reading_at(std::uint64_t k, SampleTruth* truth) {
-  const double t = static_cast<double>(k) * interval_s_;
-  const double head_deg = azimuth_.angle_deg(t);
-  const double mirror_deg = mirror_.angle_deg(t);
-  // True continuous beam angles; the encoders below report them quantised.
-  const double q1 = (head_deg + rig_.azimuth_offset_deg) * kDegToRad;
-  const double q2 =
-      (rig_.elevation_per_mirror_deg * mirror_deg + rig_.elevation_offset_deg) * kDegToRad;
-  const double c2 = std::cos(q2);
-  const Eigen::Vector3d direction(c2 * std::cos(q1), std::sin(q2), c2 * std::sin(q1));
-  const double temperature = temperature_c(t);
-  const BeamReturn ret = sensor_.measure(Eigen::Vector3d::Zero(), direction, temperature, rng_);
+SimRig::~SimRig() = default;
 
-  HsifReading r;
-  r.range_m = ret.range_m;
-  r.amplitude = ret.amplitude;
-  r.ambient = ret.ambient;
-  r.weak = ret.weak || ret.range_m <= 0.0;
-  r.temperature_c = temperature;
-  r.encoder1_count = floor_count(head_deg, azimuth_counts_per_deg_);
-  r.encoder2_count = floor_count(mirror_deg, elevation_counts_per_deg_);
-  // Index pulses one count wide: the HSIF samples the level, so a fast encoder can skip it.
-  r.index1 = wrap(r.encoder1_count, rig_.azimuth_counts_per_rev) == 0;
-  r.index2 = wrap(r.encoder2_count, rig_.elevation_counts_per_rev) == 0;
-  if (truth) *truth = {ret.surface_id, ret.true_range_m, ret.mixed, q1, q2};
-  return r;
+void SimRig::compute_ahead() {
+  ahead_first_ = produced_;
+  const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlockSamples, total_ - produced_));
+  beams_.resize(n);
+  returns_.resize(n);
+  ahead_.resize(n);
+  if (options_.keep_truth) ahead_truth_.resize(n);
+  // The noise keys in stream order: the one sequential draw per sample.
+  for (Beam& b : beams_) b.noise_key = rng_();
+  const std::size_t chunks = (n + kChunkBeams - 1) / kChunkBeams;
+  auto run = [this, n](std::size_t c) {
+    const std::size_t first = c * kChunkBeams;
+    compute_chunk(first, std::min(kChunkBeams, n - first));
+  };
+  if (!workers_ || chunks < 2) {
+    for (std::size_t c = 0; c < chunks; ++c) run(c);
+    return;
+  }
+  workers_->arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t c = r.begin(); c != r.end(); ++c) run(c);
+                      });
+  });
+}
+
+void SimRig::compute_chunk(std::size_t first, std::size_t count) {
+  for (std::size_t i = first; i < first + count; ++i) {
+    const double t = static_cast<double>(ahead_first_ + i) * interval_s_;
+    const double head_deg = azimuth_.angle_deg(t);
+    const double mirror_deg = mirror_.angle_deg(t);
+    // True continuous beam angles; the encoders below report them quantised.
+    const double q1 = (head_deg + rig_.azimuth_offset_deg) * kDegToRad;
+    const double q2 =
+        (rig_.elevation_per_mirror_deg * mirror_deg + rig_.elevation_offset_deg) * kDegToRad;
+    const double c2 = std::cos(q2);
+    Beam& beam = beams_[i];
+    beam.origin_m = Eigen::Vector3d::Zero();
+    beam.direction = Eigen::Vector3d(c2 * std::cos(q1), std::sin(q2), c2 * std::sin(q1));
+    beam.temperature_c = temperature_c(t);
+    HsifReading& r = ahead_[i];
+    r.temperature_c = beam.temperature_c;
+    r.encoder1_count = floor_count(head_deg, azimuth_counts_per_deg_);
+    r.encoder2_count = floor_count(mirror_deg, elevation_counts_per_deg_);
+    // Index pulses one count wide: the HSIF samples the level, so a fast encoder can skip it.
+    r.index1 = wrap(r.encoder1_count, rig_.azimuth_counts_per_rev) == 0;
+    r.index2 = wrap(r.encoder2_count, rig_.elevation_counts_per_rev) == 0;
+    if (options_.keep_truth) ahead_truth_[i] = {-1, 0.0, false, q1, q2};
+  }
+  sensor_.measure_beams(std::span<const Beam>(beams_.data() + first, count),
+                        std::span<BeamReturn>(returns_.data() + first, count));
+  for (std::size_t i = first; i < first + count; ++i) {
+    const BeamReturn& ret = returns_[i];
+    HsifReading& r = ahead_[i];
+    r.range_m = ret.range_m;
+    r.amplitude = ret.amplitude;
+    r.ambient = ret.ambient;
+    r.weak = ret.weak || ret.range_m <= 0.0;
+    if (options_.keep_truth) {
+      SampleTruth& st = ahead_truth_[i];
+      st.surface_id = ret.surface_id;
+      st.true_range_m = ret.true_range_m;
+      st.mixed = ret.mixed;
+    }
+  }
 }
 
 void SimRig::produce_one() {
-  SampleTruth t;
-  const HsifReading r = reading_at(produced_, options_.keep_truth ? &t : nullptr);
-  if (options_.keep_truth) truth_.push_back(t);
+  if (produced_ == ahead_first_ + ahead_.size()) compute_ahead();
+  const auto i = static_cast<std::size_t>(produced_ - ahead_first_);
+  if (options_.keep_truth) truth_.push_back(ahead_truth_[i]);
   ++produced_;
-  if (card_.sample(r)) {
+  if (card_.sample(ahead_[i])) {
     // Half-full interrupt: the library reads half the FIFO (C.3.4).
     chunk_.clear();
     card_.read_half(chunk_);

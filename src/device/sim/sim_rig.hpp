@@ -1,10 +1,11 @@
 #pragma once
 /// The virtual rig's sample source: motors, warm-up and sensor optics at each sampling instant,
-/// through the simulated HSIF card into the library layer. Single-threaded and deterministic:
-/// sample k depends only on the seed and k.
+/// through the simulated HSIF card into the library layer. Deterministic: sample k depends only
+/// on the seed and k, whatever SimOptions::threads is.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -28,12 +29,22 @@ struct SampleTruth {
   double q2_rad = 0.0;           ///< true beam elevation
 };
 
+/// Samples are computed ahead in blocks of kBlockSamples (stream indices m·kBlockSamples …):
+/// the motors, beam and optics of each sample are a pure function of its index and its noise
+/// key, so a block's samples are measured in parallel chunks of kChunkBeams beams; the keys
+/// (one mt19937_64 draw per sample, in order), the HSIF card and the library stay sequential.
 class SimRig {
  public:
+  static constexpr std::size_t kBlockSamples = 4096;
+  static constexpr std::size_t kChunkBeams = 256;
+
   /// The library must already be configured with `params` (it is reset here). The beam starts
   /// at elevation −vertical_range/2 and sweeps upward; the head starts at a seeded angle.
   SimRig(const BeamSensor& sensor, const RigProfile& rig, const AcquisitionParams& params,
          const SimOptions& options, hsif::Library& library);
+  ~SimRig();
+  SimRig(const SimRig&) = delete;
+  SimRig& operator=(const SimRig&) = delete;
 
   std::uint64_t total_samples() const { return total_; }
   std::uint64_t produced() const { return produced_; }
@@ -63,7 +74,10 @@ class SimRig {
 
  private:
   void produce_one();
-  HsifReading reading_at(std::uint64_t k, SampleTruth* truth);
+  /// Computes the block of samples that starts at produced_.
+  void compute_ahead();
+  /// Samples [first, first + count) of the block: beams, optics, readings, truth.
+  void compute_chunk(std::size_t first, std::size_t count);
 
   const BeamSensor& sensor_;
   const RigProfile rig_;
@@ -83,6 +97,15 @@ class SimRig {
   double elevation_counts_per_deg_;
   std::vector<std::uint64_t> chunk_;
   std::vector<SampleTruth> truth_;
+
+  // The block computed ahead: stream indices [ahead_first_, ahead_first_ + ahead_.size()).
+  std::uint64_t ahead_first_ = 0;
+  std::vector<Beam> beams_;
+  std::vector<BeamReturn> returns_;
+  std::vector<HsifReading> ahead_;
+  std::vector<SampleTruth> ahead_truth_;
+  struct Workers;
+  std::unique_ptr<Workers> workers_;  ///< null: one thread
 };
 
 }  // namespace helix::sim

@@ -5,8 +5,18 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <random>
+#include <span>
 
 namespace helix::sim {
+
+/// One beam to fire: where from, which way, at what sensor temperature, and the key its random
+/// numbers follow from (the same key gives the same return).
+struct Beam {
+  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< unit, scan frame (y up, Q1 x→z)
+  double temperature_c = 0.0;  ///< drives the warm-up range drift
+  std::uint64_t noise_key = 0;
+};
 
 /// One sample's optical outcome, before the interface quantises and the library filters it.
 struct BeamReturn {
@@ -20,14 +30,23 @@ struct BeamReturn {
   bool mixed = false;             ///< the footprint straddled surfaces at different ranges
 };
 
-/// Deterministic given the engine's state: all randomness comes from `rng`.
+/// A pure function of each Beam: no state between calls, so blocks of beams may be measured
+/// concurrently (the rig does, on disjoint blocks) and the result never depends on the thread.
 class BeamSensor {
  public:
   virtual ~BeamSensor() = default;
-  /// `direction` is a unit vector in the scan frame (y up, Q1 from x towards z);
-  /// `temperature_c` drives the warm-up range drift.
-  virtual BeamReturn measure(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
-                             double temperature_c, std::mt19937_64& rng) const = 0;
+  /// One beam.
+  virtual BeamReturn measure_beam(const Beam& beam) const = 0;
+  /// A block of beams into `out` (as long as `beams`). Each return equals measure_beam of its
+  /// beam; a sensor overrides this to share work across the block (ray packets).
+  virtual void measure_beams(std::span<const Beam> beams, std::span<BeamReturn> out) const {
+    for (std::size_t i = 0; i < beams.size(); ++i) out[i] = measure_beam(beams[i]);
+  }
+  /// One beam with its key drawn from `rng` (exactly one value per call).
+  BeamReturn measure(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                     double temperature_c, std::mt19937_64& rng) const {
+    return measure_beam(Beam{origin_m, direction, temperature_c, rng()});
+  }
 };
 
 }  // namespace helix::sim

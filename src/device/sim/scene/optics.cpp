@@ -9,8 +9,10 @@
 namespace helix::sim {
 
 namespace {
-
 constexpr double kPi = std::numbers::pi;
+}  // namespace
+
+namespace optics_detail {
 
 // SplitMix64 seeded from one draw of the engine's generator: the engine advances by exactly one
 // value per beam whatever the beam hits, and the numbers are the same on every platform (unlike
@@ -64,7 +66,10 @@ struct Footprint {
   }
 };
 
-}  // namespace
+}  // namespace optics_detail
+
+using optics_detail::Footprint;
+using optics_detail::LocalStream;
 
 Optics::Optics(Scene scene, const RigProfile& rig, OpticsOptions options)
     : raycaster_(std::move(scene)),
@@ -84,6 +89,19 @@ Optics::Optics(Scene scene, const RigProfile& rig, OpticsOptions options)
     const double rho = std::sqrt(-std::log(1.0 - f) / 2.0);
     const double a = golden * static_cast<double>(k);
     pattern_.push_back({rho * std::cos(a), rho * std::sin(a), 1.0 / static_cast<double>(n)});
+  }
+  // Sub-ray k leaves at exit_radius·(x u + y v) along d + half_div·(x u + y v); u, v and d are
+  // orthonormal, so that direction's length is sqrt(1 + half_div²ρ²) whatever the beam: its
+  // unit vector is a·d + b·u + c·v with constants per sub-ray.
+  const double exit_radius = options_.beam_exit_diameter_m / 2;
+  const double half_div = options_.beam_divergence_mrad * 1e-3 / 2;
+  for (SubRay& s : pattern_) {
+    const double a = 1.0 / std::sqrt(1.0 + half_div * half_div * (s.x * s.x + s.y * s.y));
+    s.ox = exit_radius * s.x;
+    s.oy = exit_radius * s.y;
+    s.dd = a;
+    s.dx = a * half_div * s.x;
+    s.dy = a * half_div * s.y;
   }
 }
 
@@ -112,96 +130,124 @@ double Optics::effective_reflectivity(const Material& m, double cos_incidence) {
   return rho;
 }
 
-BeamReturn Optics::measure(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
-                           double temperature_c, std::mt19937_64& rng) const {
-  const OpticsOptions& o = options_;
-  LocalStream stream(rng());
-  const auto noise = stream.gaussian_pair();
-  const auto noise2 = stream.gaussian_pair();
+// One beam's state between tracing its footprint and finishing its return.
+struct Optics::BeamWork {
+  LocalStream stream{0};
+  std::array<double, 2> noise{}, noise2{};
+  BeamReturn out;
+  Footprint fp;
+};
 
+BeamReturn Optics::measure_beam(const Beam& beam) const {
+  BeamReturn out;
+  measure_beams(std::span<const Beam>(&beam, 1), std::span<BeamReturn>(&out, 1));
+  return out;
+}
+
+void Optics::measure_beams(std::span<const Beam> beams, std::span<BeamReturn> out) const {
+  const std::size_t n = pattern_.size();
+  // Whole footprints of consecutive beams share a packet (two of 8 sub-rays in 16 lanes); a
+  // footprint larger than a packet takes several. Each ray's hit is independent of its lanes'
+  // companions, so the grouping changes the speed and never the result.
+  const std::size_t group = std::max<std::size_t>(1, raycaster_.packet_size() / n);
+  std::array<Ray, kMaxRays> rays, bounce;
+  std::array<RayHit, kMaxRays> hits, hits2;
+  std::array<std::uint16_t, kMaxRays> bounce_of{};
+  std::array<BeamWork, Raycaster::kMaxPacketSize> work;
+  for (std::size_t first = 0; first < beams.size(); first += group) {
+    const std::size_t m = std::min(group, beams.size() - first);
+    for (std::size_t b = 0; b < m; ++b) start_beam(beams[first + b], work[b], &rays[b * n]);
+    raycaster_.cast(std::span<const Ray>(rays.data(), m * n), std::span<RayHit>(hits.data(), m * n));
+    std::size_t bounces = 0;
+    for (std::size_t r = 0; r < m * n; ++r)
+      if (shade_direct(rays[r], hits[r], pattern_[r % n].weight, work[r / n], bounce[bounces]))
+        bounce_of[bounces++] = static_cast<std::uint16_t>(r);
+    if (bounces > 0) {
+      raycaster_.cast(std::span<const Ray>(bounce.data(), bounces),
+                      std::span<RayHit>(hits2.data(), bounces), 1e-4);
+      for (std::size_t i = 0; i < bounces; ++i) {
+        const std::size_t r = bounce_of[i];
+        shade_bounce(hits[r], bounce[i], hits2[i], pattern_[r % n].weight, work[r / n]);
+      }
+    }
+    for (std::size_t b = 0; b < m; ++b) {
+      work[b].out.surface_id = hits[b * n].surface_id;  // sub-ray 0 is the central ray: the truth
+      work[b].out.true_range_m = hits[b * n].hit() ? hits[b * n].range_m : 0.0;
+      out[first + b] = finish_beam(work[b], beams[first + b].temperature_c);
+    }
+  }
+}
+
+void Optics::start_beam(const Beam& beam, BeamWork& w, Ray* rays) const {
+  w.stream = LocalStream(beam.noise_key);
+  w.noise = w.stream.gaussian_pair();
+  w.noise2 = w.stream.gaussian_pair();
+  w.out = BeamReturn{};
+  w.fp = Footprint{};
   // Beam cross-section basis.
-  const Eigen::Vector3d d = direction.normalized();
+  const Eigen::Vector3d d = beam.direction.normalized();
   const Eigen::Vector3d ref =
       std::abs(d.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d u = d.cross(ref).normalized(), v = d.cross(u);
-  const double exit_radius = o.beam_exit_diameter_m / 2;
-  const double half_div = o.beam_divergence_mrad * 1e-3 / 2;
-  const double nf2 = o.near_field_m * o.near_field_m;
-  const auto& surfaces = raycaster_.scene().surfaces;
-
-  BeamReturn out;
-  Footprint fp;
-  constexpr std::size_t kChunk = Raycaster::kPacketSize;
-  for (std::size_t start = 0; start < pattern_.size(); start += kChunk) {
-    const std::size_t n = std::min(kChunk, pattern_.size() - start);
-    std::array<Ray, kChunk> rays;
-    std::array<RayHit, kChunk> hits;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d off = pattern_[start + k].x * u + pattern_[start + k].y * v;
-      rays[k].origin_m = origin_m + exit_radius * off;
-      rays[k].direction = (d + half_div * off).normalized();
-    }
-    raycaster_.cast(std::span<const Ray>(rays.data(), n), std::span<RayHit>(hits.data(), n));
-    if (start == 0 && hits[0].hit()) {  // sub-ray 0 is the central ray: the truth
-      out.surface_id = hits[0].surface_id;
-      out.true_range_m = hits[0].range_m;
-    }
-
-    std::array<Ray, kChunk> bounce;
-    std::array<std::size_t, kChunk> bounce_of{};
-    std::size_t bounces = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const RayHit& h = hits[k];
-      if (!h.hit() || h.range_m > max_range_m_) continue;
-      const double cos_i = -h.normal.dot(rays[k].direction);
-      if (cos_i < cos_max_incidence_) continue;
-      const Material& m = surfaces[static_cast<std::size_t>(h.surface_id)].material;
-      const double w = pattern_[start + k].weight;
-      fp.add_direct(w * effective_reflectivity(m, cos_i) / (h.range_m * h.range_m + nf2), h.range_m,
-                    h.surface_id);
-      if (!o.multipath || m.specular <= 0) continue;
-      // The mirrored part lights another surface whose diffuse return comes back the same way:
-      // it reports half the round trip, the range of the mirror image. The lobe scatters the
-      // mirrored ray by σ = lobe_deg, so the ghost points behind a glossy door form a noisy
-      // cloud (the corridor doors of 4.x) rather than a plane.
-      const Eigen::Vector3d p = rays[k].origin_m + h.range_m * rays[k].direction;
-      const Eigen::Vector3d mirror =
-          rays[k].direction - 2 * rays[k].direction.dot(h.normal) * h.normal;
-      const Eigen::Vector3d ref2 =
-          std::abs(mirror.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
-      const Eigen::Vector3d t1 = mirror.cross(ref2).normalized(), t2 = mirror.cross(t1);
-      const auto g = stream.gaussian_pair();
-      const double sigma = m.lobe_deg * kPi / 180.0;
-      bounce[bounces] = {p, (mirror + sigma * (g[0] * t1 + g[1] * t2)).normalized()};
-      bounce_of[bounces++] = k;
-    }
-    if (bounces == 0) continue;
-    std::array<RayHit, kChunk> hits2;
-    raycaster_.cast(std::span<const Ray>(bounce.data(), bounces),
-                    std::span<RayHit>(hits2.data(), bounces), 1e-4);
-    for (std::size_t b = 0; b < bounces; ++b) {
-      const RayHit& h2 = hits2[b];
-      const std::size_t k = bounce_of[b];
-      const double path = hits[k].range_m + h2.range_m;
-      if (!h2.hit() || path > max_range_m_) continue;
-      const double cos2 = -h2.normal.dot(bounce[b].direction);
-      if (cos2 < cos_max_incidence_) continue;
-      const Material& m1 = surfaces[static_cast<std::size_t>(hits[k].surface_id)].material;
-      const Material& m2 = surfaces[static_cast<std::size_t>(h2.surface_id)].material;
-      fp.add(pattern_[start + k].weight * m1.specular * effective_reflectivity(m2, cos2) /
-                 (path * path + nf2),
-             path);
-    }
+  for (std::size_t k = 0; k < pattern_.size(); ++k) {
+    const SubRay& s = pattern_[k];
+    rays[k].origin_m = beam.origin_m + s.ox * u + s.oy * v;
+    rays[k].direction = s.dd * d + s.dx * u + s.dy * v;
   }
+}
+
+bool Optics::shade_direct(const Ray& ray, const RayHit& h, double weight, BeamWork& w,
+                          Ray& bounce) const {
+  if (!h.hit() || h.range_m > max_range_m_) return false;
+  const double cos_i = -h.normal.dot(ray.direction);
+  if (cos_i < cos_max_incidence_) return false;
+  const Material& m = raycaster_.scene().surfaces[static_cast<std::size_t>(h.surface_id)].material;
+  const double nf2 = options_.near_field_m * options_.near_field_m;
+  w.fp.add_direct(weight * effective_reflectivity(m, cos_i) / (h.range_m * h.range_m + nf2),
+                  h.range_m, h.surface_id);
+  if (!options_.multipath || m.specular <= 0) return false;
+  // The mirrored part lights another surface whose diffuse return comes back the same way:
+  // it reports half the round trip, the range of the mirror image. The lobe scatters the
+  // mirrored ray by σ = lobe_deg, so the ghost points behind a glossy door form a noisy
+  // cloud (the corridor doors of 4.x) rather than a plane.
+  const Eigen::Vector3d p = ray.origin_m + h.range_m * ray.direction;
+  const Eigen::Vector3d mirror = ray.direction - 2 * ray.direction.dot(h.normal) * h.normal;
+  const Eigen::Vector3d ref2 =
+      std::abs(mirror.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d t1 = mirror.cross(ref2).normalized(), t2 = mirror.cross(t1);
+  const auto g = w.stream.gaussian_pair();
+  const double sigma = m.lobe_deg * kPi / 180.0;
+  bounce = {p, (mirror + sigma * (g[0] * t1 + g[1] * t2)).normalized()};
+  return true;
+}
+
+void Optics::shade_bounce(const RayHit& h1, const Ray& bounce, const RayHit& h2, double weight,
+                          BeamWork& w) const {
+  const double path = h1.range_m + h2.range_m;
+  if (!h2.hit() || path > max_range_m_) return;
+  const double cos2 = -h2.normal.dot(bounce.direction);
+  if (cos2 < cos_max_incidence_) return;
+  const auto& surfaces = raycaster_.scene().surfaces;
+  const Material& m1 = surfaces[static_cast<std::size_t>(h1.surface_id)].material;
+  const Material& m2 = surfaces[static_cast<std::size_t>(h2.surface_id)].material;
+  const double nf2 = options_.near_field_m * options_.near_field_m;
+  w.fp.add(weight * m1.specular * effective_reflectivity(m2, cos2) / (path * path + nf2), path);
+}
+
+BeamReturn Optics::finish_beam(BeamWork& w, double temperature_c) const {
+  const OpticsOptions& o = options_;
+  const Footprint& fp = w.fp;
+  BeamReturn& out = w.out;
   // Power-weighted range over the footprint (Fig. 3.29's mixed pixels); mixed when the
   // returning sub-rays lie on different surfaces at ranges further apart than the threshold.
   out.mixed = fp.several_surfaces && fp.hi - fp.lo > o.mixed_threshold_m;
 
   const double amp = amplitude_for_power(fp.power);
+  const auto& surfaces = raycaster_.scene().surfaces;
   const double ambient_rho =
       out.surface_id >= 0 ? surfaces[static_cast<std::size_t>(out.surface_id)].material.reflectivity
                           : 0;
-  const double ambient = o.ambient_level * ambient_rho + (o.range_noise ? noise2[0] : 0.0);
+  const double ambient = o.ambient_level * ambient_rho + (o.range_noise ? w.noise2[0] : 0.0);
   out.ambient = static_cast<std::uint8_t>(std::clamp(std::lround(ambient), 0L, 255L));
   if (!(amp > 0)) {  // below the detector's floor: no range at all
     out.weak = true;
@@ -214,8 +260,8 @@ BeamReturn Optics::measure(const Eigen::Vector3d& origin_m, const Eigen::Vector3
       o.calibration_residual * o.range_walk_m * (0.5 - std::clamp(amp / 255.0, 0.0, 1.0));
   const double drift = o.warmup_drift_m_per_c * std::max(0.0, set_point_c_ - temperature_c);
   double range = fp.weighted / fp.power + walk + drift;
-  if (o.range_noise) range += noise_sigma_m(amp) * noise[0];
-  const double amp_read = amp + (o.range_noise ? o.amplitude_noise * noise[1] : 0.0);
+  if (o.range_noise) range += noise_sigma_m(amp) * w.noise[0];
+  const double amp_read = amp + (o.range_noise ? o.amplitude_noise * w.noise[1] : 0.0);
   out.amplitude = static_cast<std::uint8_t>(std::clamp(std::lround(amp_read), 0L, 255L));
   out.weak = amp < o.weak_amplitude;
   out.range_m = std::max(range, 0.0);

@@ -46,16 +46,18 @@ struct OpticsOptions {
   static const ParamTable<OpticsOptions>& params();
 };
 
-/// The sensor model over a scene. Thread-safe: measure() keeps no state between calls.
+/// The sensor model over a scene. Thread-safe: measuring keeps no state between calls.
 class Optics final : public BeamSensor {
  public:
   /// Builds the ray caster over `scene`; range limits and the warm-up set point come from `rig`.
   /// Throws Error::usage on options out of range.
   Optics(Scene scene, const RigProfile& rig, OpticsOptions options = {});
 
-  /// Takes exactly one value from `rng` per call, whatever the beam hits.
-  BeamReturn measure(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
-                     double temperature_c, std::mt19937_64& rng) const override;
+  /// Every random number of a beam (range, amplitude and ambient noise, the glossy lobe's
+  /// scatter) comes from a SplitMix64 stream seeded with its noise key.
+  BeamReturn measure_beam(const Beam& beam) const override;
+  /// Consecutive beams' footprints travel through Embree together (Raycaster::packet_size()).
+  void measure_beams(std::span<const Beam> beams, std::span<BeamReturn> out) const override;
 
   const Raycaster& raycaster() const { return raycaster_; }
   const Scene& scene() const { return raycaster_.scene(); }
@@ -69,9 +71,25 @@ class Optics final : public BeamSensor {
   static double effective_reflectivity(const Material& m, double cos_incidence);
 
  private:
+  struct BeamWork;
+  /// Seeds the beam's noise and lays out its footprint's sub-rays in `rays`.
+  void start_beam(const Beam& beam, BeamWork& w, Ray* rays) const;
+  /// Adds a sub-ray's direct return; true when a glossy hit mirrors it onwards as `bounce`.
+  bool shade_direct(const Ray& ray, const RayHit& h, double weight, BeamWork& w,
+                    Ray& bounce) const;
+  /// Adds the diffuse return of the mirrored sub-ray `bounce` (hit `h2`) off the glossy `h1`.
+  void shade_bounce(const RayHit& h1, const Ray& bounce, const RayHit& h2, double weight,
+                    BeamWork& w) const;
+  BeamReturn finish_beam(BeamWork& w, double temperature_c) const;
+
+  /// Most sub-rays one packet group holds: max(footprint_rays, packet size).
+  static constexpr std::size_t kMaxRays = 64;
+
   struct SubRay {
     double x = 0, y = 0;  ///< position in the beam cross-section, in 1/e² radii
     double weight = 0;    ///< share of the beam's power
+    double ox = 0, oy = 0;          ///< exit offset along u, v (metres)
+    double dd = 1, dx = 0, dy = 0;  ///< unit direction along d, u, v
   };
 
   Raycaster raycaster_;

@@ -112,7 +112,14 @@ struct Raycaster::Impl {
   Scene scene;
   RTCDevice device = nullptr;
   RTCScene rtc_scene = nullptr;
-  std::vector<std::int32_t> geom_surface;  // Embree geomID → surface id
+  // Embree geomID → surface, and how its hits are refined.
+  struct Geom {
+    std::int32_t surface_id = -1;
+    bool flat = false;  // a rectangle or disc: its plane is `normal`·(p − `point`) = 0
+    bool analytic = false;  // sphere or cylinder side: intersect_surface
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero(), point = Eigen::Vector3d::Zero();
+  };
+  std::vector<Geom> geoms;
   std::vector<UserPrim> user_prims;        // stable: reserved before any pointer is taken
   std::size_t triangles = 0;
 
@@ -131,8 +138,17 @@ struct Raycaster::Impl {
     rtcCommitGeometry(g);
     const unsigned id = rtcAttachGeometry(rtc_scene, g);
     rtcReleaseGeometry(g);
-    if (geom_surface.size() <= id) geom_surface.resize(id + 1, -1);
-    geom_surface[id] = surface_id;
+    if (geoms.size() <= id) geoms.resize(id + 1);
+    Geom& info = geoms[id];
+    info.surface_id = surface_id;
+    const SurfaceGeometry& sg = scene.surfaces[static_cast<std::size_t>(surface_id)].geometry;
+    if (const auto* p = std::get_if<PlaneRect>(&sg)) {
+      info = {surface_id, true, false, p->normal, p->center_m};
+    } else if (const auto* d = std::get_if<Disc>(&sg)) {
+      info = {surface_id, true, false, d->normal, d->center_m};
+    } else {
+      info.analytic = std::holds_alternative<Sphere>(sg) || std::holds_alternative<CylinderSide>(sg);
+    }
   }
 
   void add_triangles(const std::vector<Eigen::Vector3d>& v,
@@ -167,16 +183,24 @@ struct Raycaster::Impl {
   RayHit refine(const Ray& ray, unsigned geom, unsigned prim, float t, const Eigen::Vector3d& ng,
                 double t_min) const {
     RayHit out;
-    if (geom >= geom_surface.size() || geom_surface[geom] < 0) return out;
-    out.surface_id = geom_surface[geom];
-    const Surface& s = scene.surfaces[static_cast<std::size_t>(out.surface_id)];
+    if (geom >= geoms.size() || geoms[geom].surface_id < 0) return out;
+    const Geom& g = geoms[geom];
+    out.surface_id = g.surface_id;
     SurfaceHit h;
-    const bool analytic = std::holds_alternative<Sphere>(s.geometry) ||
-                          std::holds_alternative<CylinderSide>(s.geometry);
-    const bool exact =
-        analytic ? intersect_surface(s.geometry, prim, ray.origin_m, ray.direction, t_min,
-                                     std::numeric_limits<double>::infinity(), h)
-                 : intersect_supporting_plane(s.geometry, prim, ray.origin_m, ray.direction, h);
+    bool exact = false;
+    if (g.flat) {  // the supporting plane, as intersect_supporting_plane (inlined: hot path)
+      const double den = g.normal.dot(ray.direction);
+      exact = std::abs(den) >= 1e-300;
+      if (exact) {
+        h.t_m = g.normal.dot(g.point - ray.origin_m) / den;
+        h.normal = g.normal;
+      }
+    } else {
+      const SurfaceGeometry& sg = scene.surfaces[static_cast<std::size_t>(out.surface_id)].geometry;
+      exact = g.analytic ? intersect_surface(sg, prim, ray.origin_m, ray.direction, t_min,
+                                             std::numeric_limits<double>::infinity(), h)
+                         : intersect_supporting_plane(sg, prim, ray.origin_m, ray.direction, h);
+    }
     // Float and double rays can disagree right at a silhouette; keep Embree's answer there.
     if (!exact ||
         !(std::abs(h.t_m - static_cast<double>(t)) < 1e-3 * (1.0 + static_cast<double>(t)))) {
@@ -213,6 +237,9 @@ Raycaster::Raycaster(Scene scene) : impl_(std::make_unique<Impl>()) {
   }
   rtcCommitScene(m.rtc_scene);
   m.check("building the scene");
+  // Two beams' footprints per packet where the CPU traces 16 rays at once (AVX-512), one
+  // otherwise (rtcIntersect16 would be split into smaller packets there).
+  packet_size_ = rtcGetDeviceProperty(m.device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) ? 16 : 8;
 }
 
 Raycaster::~Raycaster() = default;
@@ -245,15 +272,38 @@ RayHit Raycaster::cast(const Ray& ray, double t_min) const {
                        Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), t_min);
 }
 
-void Raycaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, double t_min) const {
+namespace {
+
+template <std::size_t K>
+struct Packet;
+template <>
+struct Packet<8> {
+  using RayHit = RTCRayHit8;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit8* r) {
+    rtcIntersect8(valid, s, c, r);
+  }
+};
+template <>
+struct Packet<16> {
+  using RayHit = RTCRayHit16;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit16* r) {
+    rtcIntersect16(valid, s, c, r);
+  }
+};
+
+}  // namespace
+
+template <std::size_t K>
+void Raycaster::cast_packets(std::span<const Ray> rays, std::span<RayHit> hits,
+                             double t_min) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // a beam's sub-rays are nearly parallel
-  for (std::size_t start = 0; start < rays.size(); start += kPacketSize) {
-    const std::size_t n = std::min(kPacketSize, rays.size() - start);
-    alignas(32) RTCRayHit8 rh;
-    alignas(32) int valid[kPacketSize];
-    for (std::size_t i = 0; i < kPacketSize; ++i) {
+  for (std::size_t start = 0; start < rays.size(); start += K) {
+    const std::size_t n = std::min(K, rays.size() - start);
+    alignas(64) typename Packet<K>::RayHit rh;
+    alignas(64) int valid[K];
+    for (std::size_t i = 0; i < K; ++i) {
       const Ray& r = rays[start + std::min(i, n - 1)];
       valid[i] = i < n ? -1 : 0;
       rh.ray.org_x[i] = static_cast<float>(r.origin_m.x());
@@ -271,7 +321,7 @@ void Raycaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, double t
       rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
     }
-    rtcIntersect8(valid, impl_->rtc_scene, &ctx, &rh);
+    Packet<K>::intersect(valid, impl_->rtc_scene, &ctx, &rh);
     for (std::size_t i = 0; i < n; ++i) {
       hits[start + i] =
           rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID
@@ -281,6 +331,13 @@ void Raycaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, double t
                               t_min);
     }
   }
+}
+
+void Raycaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, double t_min) const {
+  if (packet_size_ == 16)
+    cast_packets<16>(rays, hits, t_min);
+  else
+    cast_packets<8>(rays, hits, t_min);
 }
 
 }  // namespace helix::sim

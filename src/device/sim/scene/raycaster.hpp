@@ -26,9 +26,6 @@ struct RayHit {
 
 class Raycaster {
  public:
-  /// Rays of one call to cast(span) travel through Embree together in packets of this size.
-  static constexpr std::size_t kPacketSize = 8;
-
   /// Builds the Embree BVH over the scene's surfaces. Throws Error::device when Embree fails.
   explicit Raycaster(Scene scene);
   ~Raycaster();
@@ -37,16 +34,25 @@ class Raycaster {
 
   /// Nearest hit beyond `t_min` metres.
   RayHit cast(const Ray& ray, double t_min = 0.0) const;
-  /// Casts `rays` (any count) in Embree packets; `hits` must be as long as `rays`.
+  /// Casts `rays` (any count) in Embree packets of packet_size(); `hits` must be as long as
+  /// `rays`. A ray's hit does not depend on the other rays of its packet.
   void cast(std::span<const Ray> rays, std::span<RayHit> hits, double t_min = 0.0) const;
+  /// Rays Embree traces together: 16 where the CPU has AVX-512, else 8.
+  std::size_t packet_size() const { return packet_size_; }
+  /// The largest packet_size() on any CPU.
+  static constexpr std::size_t kMaxPacketSize = 16;
 
   const Scene& scene() const;
   /// Triangles handed to Embree (flat surfaces count two each).
   std::size_t triangle_count() const;
 
  private:
+  template <std::size_t K>
+  void cast_packets(std::span<const Ray> rays, std::span<RayHit> hits, double t_min) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::size_t packet_size_ = 8;
 };
 
 }  // namespace helix::sim
