@@ -69,9 +69,10 @@ void BM_SimDeviceFast(benchmark::State& state) {
 }
 BENCHMARK(BM_SimDeviceFast)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-// The whole virtual rig with the full sensor model of a built-in scene: one helix over the
-// default 60° vertical range at 50 000 samples/s, the mirror at 450 °/min so the 4 s scan
-// (200 000 samples) covers floor, walls and ceiling. Argument: threads (0 = all cores).
+// The whole virtual rig with the full sensor model of a built-in scene: the default helix (60°
+// vertical range, mirror at 90 °/min: 20 s) at 50 000 samples/s, 1 M samples over floor, walls
+// and ceiling, as `helixscan simulate --scene NAME --sample-rate 50000` makes it (setting up a
+// run, mostly the motors' tables, costs ≈ 4 ms of it). Argument: threads (0 = all cores).
 void BM_SimFullModel(benchmark::State& state, const char* scene) {
   static std::map<std::string, std::shared_ptr<const helix::sim::Optics>> cache;
   auto& optics = cache[scene];
@@ -80,7 +81,6 @@ void BM_SimFullModel(benchmark::State& state, const char* scene) {
                                                   helix::default_rig_profile());
   helix::AcquisitionParams p;
   p.sample_rate_hz = 50000;
-  p.mirror_speed_deg_min = 450;
   p.sampling_time_s = helix::sampling_time_for_vertical_range_s(
       p.vertical_range_deg, p.mirror_speed_deg_min, helix::default_rig_profile());
   std::uint64_t samples = 0;

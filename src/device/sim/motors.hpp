@@ -34,6 +34,9 @@ class RippleMotor {
 
   /// Continuous angle at time t ≥ 0 (degrees, grows past 360).
   double angle_deg(double t_s) const;
+  /// angle_deg at the n sample times t_i = (k0 + i)·interval into `out`: the drift's cosine by
+  /// rotation from its value at t_0 (agrees with angle_deg to ~1e-12°; a pure function of k0).
+  void angles_deg(std::uint64_t k0, double interval_s, std::size_t n, double* out) const;
   /// Instantaneous speed at time t.
   double speed_deg_s(double t_s) const;
   double mean_speed_deg_s() const { return mean_speed_deg_s_; }

@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <thread>
 
@@ -120,10 +121,16 @@ void SimRig::compute_ahead() {
 }
 
 void SimRig::compute_chunk(std::size_t first, std::size_t count) {
+  std::array<double, kChunkBeams> head, mirror;
+  azimuth_.angles_deg(ahead_first_ + first, interval_s_, count, head.data());
+  mirror_.angles_deg(ahead_first_ + first, interval_s_, count, mirror.data());
+  // Once at its set point the sensor stays there (2.4.2): no exponential per sample.
+  const double warm_from_s = warmup_.time_to_set_point_s() + 1.0;
+  const double warm_c = warmup_.temperature_c(warm_from_s);
   for (std::size_t i = first; i < first + count; ++i) {
     const double t = static_cast<double>(ahead_first_ + i) * interval_s_;
-    const double head_deg = azimuth_.angle_deg(t);
-    const double mirror_deg = mirror_.angle_deg(t);
+    const double head_deg = head[i - first];
+    const double mirror_deg = mirror[i - first];
     // True continuous beam angles; the encoders below report them quantised.
     const double q1 = (head_deg + rig_.azimuth_offset_deg) * kDegToRad;
     const double q2 =
@@ -132,7 +139,8 @@ void SimRig::compute_chunk(std::size_t first, std::size_t count) {
     Beam& beam = beams_[i];
     beam.origin_m = Eigen::Vector3d::Zero();
     beam.direction = Eigen::Vector3d(c2 * std::cos(q1), std::sin(q2), c2 * std::sin(q1));
-    beam.temperature_c = temperature_c(t);
+    beam.temperature_c =
+        options_.powered_s + t >= warm_from_s ? warm_c : temperature_c(t);
     HsifReading& r = ahead_[i];
     r.temperature_c = beam.temperature_c;
     r.encoder1_count = floor_count(head_deg, azimuth_counts_per_deg_);

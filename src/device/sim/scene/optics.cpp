@@ -78,6 +78,12 @@ Optics::Optics(Scene scene, const RigProfile& rig, OpticsOptions options)
       set_point_c_(rig.temperature_set_point_c) {
   OpticsOptions::params().validate(options_, ErrorKind::usage);
   cos_max_incidence_ = std::cos(options_.max_incidence_deg * kPi / 180.0);
+  near_field2_ = options_.near_field_m * options_.near_field_m;
+  for (const Surface& surf : raycaster_.scene().surfaces) {
+    const Material& m = surf.material;
+    const double sigma = m.lobe_deg * kPi / 180.0;
+    shades_.push_back({m.reflectivity, m.specular, sigma, 2 * sigma * sigma});
+  }
   // Equal-power strata of a Gaussian beam (I ∝ exp(−2ρ²/w²), power inside ρ: 1 − exp(−2ρ²/w²)):
   // the central ray stands for the innermost stratum, sub-ray k for stratum k at its median
   // radius, turned by the golden angle so the pattern covers every side of the spot.
@@ -158,10 +164,20 @@ void Optics::measure_beams(std::span<const Beam> beams, std::span<BeamReturn> ou
     const std::size_t m = std::min(group, beams.size() - first);
     for (std::size_t b = 0; b < m; ++b) start_beam(beams[first + b], work[b], &rays[b * n]);
     raycaster_.cast(std::span<const Ray>(rays.data(), m * n), std::span<RayHit>(hits.data(), m * n));
+    // Direct returns: each sub-ray's received power first (independent divisions that overlap),
+    // then the footprints' sums in sub-ray order.
+    std::array<double, kMaxRays> power;
+    for (std::size_t r = 0; r < m * n; ++r) power[r] = direct_power(rays[r], hits[r]);
     std::size_t bounces = 0;
-    for (std::size_t r = 0; r < m * n; ++r)
-      if (shade_direct(rays[r], hits[r], pattern_[r % n].weight, work[r / n], bounce[bounces]))
+    for (std::size_t r = 0; r < m * n; ++r) {
+      if (!(power[r] >= 0)) continue;
+      const RayHit& h = hits[r];
+      work[r / n].fp.add_direct(pattern_[r % n].weight * power[r], h.range_m, h.surface_id);
+      if (options_.multipath && shades_[static_cast<std::size_t>(h.surface_id)].specular > 0) {
+        mirror_ray(rays[r], h, work[r / n], bounce[bounces]);
         bounce_of[bounces++] = static_cast<std::uint16_t>(r);
+      }
+    }
     if (bounces > 0) {
       raycaster_.cast(std::span<const Ray>(bounce.data(), bounces),
                       std::span<RayHit>(hits2.data(), bounces), 1e-4);
@@ -196,16 +212,25 @@ void Optics::start_beam(const Beam& beam, BeamWork& w, Ray* rays) const {
   }
 }
 
-bool Optics::shade_direct(const Ray& ray, const RayHit& h, double weight, BeamWork& w,
-                          Ray& bounce) const {
-  if (!h.hit() || h.range_m > max_range_m_) return false;
+double Optics::direct_power(const Ray& ray, const RayHit& h) const {
+  if (!h.hit() || h.range_m > max_range_m_) return -1.0;
   const double cos_i = -h.normal.dot(ray.direction);
-  if (cos_i < cos_max_incidence_) return false;
-  const Material& m = raycaster_.scene().surfaces[static_cast<std::size_t>(h.surface_id)].material;
-  const double nf2 = options_.near_field_m * options_.near_field_m;
-  w.fp.add_direct(weight * effective_reflectivity(m, cos_i) / (h.range_m * h.range_m + nf2),
-                  h.range_m, h.surface_id);
-  if (!options_.multipath || m.specular <= 0) return false;
+  if (cos_i < cos_max_incidence_) return -1.0;
+  const Shade& m = shades_[static_cast<std::size_t>(h.surface_id)];
+  return reflectivity(m, cos_i) / (h.range_m * h.range_m + near_field2_);
+}
+
+double Optics::reflectivity(const Shade& m, double cos_incidence) {
+  // effective_reflectivity() with the lobe's constants precomputed (same arithmetic).
+  double rho = m.reflectivity * cos_incidence;
+  if (m.specular > 0) {
+    const double theta = std::acos(std::clamp(cos_incidence, -1.0, 1.0));
+    rho += m.specular * std::exp(-(4 * theta * theta) / m.two_sigma2) / m.two_sigma2;
+  }
+  return rho;
+}
+
+void Optics::mirror_ray(const Ray& ray, const RayHit& h, BeamWork& w, Ray& bounce) const {
   // The mirrored part lights another surface whose diffuse return comes back the same way:
   // it reports half the round trip, the range of the mirror image. The lobe scatters the
   // mirrored ray by σ = lobe_deg, so the ghost points behind a glossy door form a noisy
@@ -216,9 +241,8 @@ bool Optics::shade_direct(const Ray& ray, const RayHit& h, double weight, BeamWo
       std::abs(mirror.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d t1 = mirror.cross(ref2).normalized(), t2 = mirror.cross(t1);
   const auto g = w.stream.gaussian_pair();
-  const double sigma = m.lobe_deg * kPi / 180.0;
+  const double sigma = shades_[static_cast<std::size_t>(h.surface_id)].sigma_rad;
   bounce = {p, (mirror + sigma * (g[0] * t1 + g[1] * t2)).normalized()};
-  return true;
 }
 
 void Optics::shade_bounce(const RayHit& h1, const Ray& bounce, const RayHit& h2, double weight,
@@ -227,11 +251,9 @@ void Optics::shade_bounce(const RayHit& h1, const Ray& bounce, const RayHit& h2,
   if (!h2.hit() || path > max_range_m_) return;
   const double cos2 = -h2.normal.dot(bounce.direction);
   if (cos2 < cos_max_incidence_) return;
-  const auto& surfaces = raycaster_.scene().surfaces;
-  const Material& m1 = surfaces[static_cast<std::size_t>(h1.surface_id)].material;
-  const Material& m2 = surfaces[static_cast<std::size_t>(h2.surface_id)].material;
-  const double nf2 = options_.near_field_m * options_.near_field_m;
-  w.fp.add(weight * m1.specular * effective_reflectivity(m2, cos2) / (path * path + nf2), path);
+  const Shade& m1 = shades_[static_cast<std::size_t>(h1.surface_id)];
+  const Shade& m2 = shades_[static_cast<std::size_t>(h2.surface_id)];
+  w.fp.add(weight * m1.specular * reflectivity(m2, cos2) / (path * path + near_field2_), path);
 }
 
 BeamReturn Optics::finish_beam(BeamWork& w, double temperature_c) const {

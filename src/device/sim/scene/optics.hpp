@@ -74,9 +74,15 @@ class Optics final : public BeamSensor {
   struct BeamWork;
   /// Seeds the beam's noise and lays out its footprint's sub-rays in `rays`.
   void start_beam(const Beam& beam, BeamWork& w, Ray* rays) const;
-  /// Adds a sub-ray's direct return; true when a glossy hit mirrors it onwards as `bounce`.
-  bool shade_direct(const Ray& ray, const RayHit& h, double weight, BeamWork& w,
-                    Ray& bounce) const;
+  /// A material's constants for the hot path.
+  struct Shade {
+    double reflectivity = 0, specular = 0, sigma_rad = 0, two_sigma2 = 1;
+  };
+  static double reflectivity(const Shade& m, double cos_incidence);
+  /// Received power of a sub-ray's direct return per unit weight; negative: none.
+  double direct_power(const Ray& ray, const RayHit& h) const;
+  /// The glossy hit `h` mirrors the sub-ray onwards as `bounce`, scattered by the lobe.
+  void mirror_ray(const Ray& ray, const RayHit& h, BeamWork& w, Ray& bounce) const;
   /// Adds the diffuse return of the mirrored sub-ray `bounce` (hit `h2`) off the glossy `h1`.
   void shade_bounce(const RayHit& h1, const Ray& bounce, const RayHit& h2, double weight,
                     BeamWork& w) const;
@@ -97,6 +103,8 @@ class Optics final : public BeamSensor {
   double max_range_m_;
   double set_point_c_;
   double cos_max_incidence_;
+  double near_field2_ = 0;
+  std::vector<Shade> shades_;  ///< by surface id
   std::vector<SubRay> pattern_;
 };
 
