@@ -9,6 +9,7 @@
 #include <mutex>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "core/rig_profile.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
@@ -145,6 +146,31 @@ void BM_OpticsMeasure(benchmark::State& state, const char* scene) {
 BENCHMARK_CAPTURE(BM_OpticsMeasure, flat_board, "flat-board");
 BENCHMARK_CAPTURE(BM_OpticsMeasure, two_objects, "two-objects");
 BENCHMARK_CAPTURE(BM_OpticsMeasure, corridor, "corridor");
+// The same beams measured in blocks of 256 (BeamSensor::measure_beams, as the rig does): two
+// footprints per 16-ray Embree packet where the CPU has AVX-512.
+void BM_OpticsBlock(benchmark::State& state, const char* scene) {
+  const Optics optics(load_builtin_scene(scene), default_rig_profile());
+  std::vector<Beam> beams(256);
+  std::vector<BeamReturn> out(beams.size());
+  std::mt19937_64 rng(1);
+  std::uint64_t k = 0;
+  for (auto _ : state) {
+    for (Beam& b : beams) {
+      const double q1 = 2 * std::numbers::pi * static_cast<double>(k % 6152) / 6152;
+      const double q2 = (std::numbers::pi / 3) * static_cast<double>(k % 1000003) / 1000003.0;
+      ++k;
+      b = {Eigen::Vector3d::Zero(),
+           Eigen::Vector3d(std::cos(q2) * std::cos(q1), std::sin(q2), std::cos(q2) * std::sin(q1)),
+           33.5, rng()};
+    }
+    optics.measure_beams(beams, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(beams.size()));
+}
+BENCHMARK_CAPTURE(BM_OpticsBlock, flat_board, "flat-board");
+BENCHMARK_CAPTURE(BM_OpticsBlock, two_objects, "two-objects");
+BENCHMARK_CAPTURE(BM_OpticsBlock, corridor, "corridor");
 // All cores (wall time, items summed over threads): the "as fast as the machine allows" rate.
 BENCHMARK_CAPTURE(BM_OpticsMeasure, corridor, "corridor")->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_OpticsMeasure, corridor, "corridor")->Threads(2)->UseRealTime();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/acquisition_params.hpp"
 #include "core/error.hpp"
@@ -59,6 +60,26 @@ TEST(SimMotors, ExactSolutionAgreesWithANumericalIntegration) {
     }
   }
   EXPECT_NEAR(m.angle_deg(t), th, 1e-5);
+}
+
+TEST(SimMotors, BatchedAnglesAgreeWithTheExactSolution) {
+  // The rig's chunks: the drift's cosine by rotation from each chunk's first sample time.
+  const RigProfile rig = default_rig_profile();
+  const auto m = RippleMotor::azimuth(rig, 460.0, 30.0, 1.1);
+  const double interval = 20e-6;
+  double worst = 0.0;
+  for (std::uint64_t k0 :
+       {std::uint64_t{0}, std::uint64_t{256}, std::uint64_t{1000192}, std::uint64_t{45000000}}) {
+    std::vector<double> a(256);
+    m.angles_deg(k0, interval, a.size(), a.data());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      worst = std::max(worst, std::abs(a[i] - m.angle_deg(static_cast<double>(k0 + i) * interval)));
+  }
+  EXPECT_LT(worst, 1e-9);
+  // and the sum runs over samples: a wrong step would be far off.
+  std::vector<double> b(2);
+  m.angles_deg(100, interval, 2, b.data());
+  EXPECT_NEAR(b[1] - b[0], 460.0 * interval, 0.3 * 460.0 * interval);
 }
 
 TEST(SimMotors, MirrorTurnsAtItsSpeedWithASmallRipple) {

@@ -106,7 +106,8 @@ double RippleMotor::angle_deg(double t_s) const {
 void RippleMotor::angles_deg(std::uint64_t k0, double interval_s, std::size_t n,
                              double* out) const {
   if (drift_ == 0.0) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = angle_deg(static_cast<double>(k0 + i) * interval_s);
+    for (std::size_t i = 0; i < n; ++i)
+      out[i] = angle_deg(static_cast<double>(k0 + i) * interval_s);
     return;
   }
   const double w = kTwoPi / drift_period_s_;
@@ -115,7 +116,8 @@ void RippleMotor::angles_deg(std::uint64_t k0, double interval_s, std::size_t n,
   const double cd = std::cos(w * interval_s), sd = std::sin(w * interval_s);
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(k0 + i) * interval_s;
-    out[i] = inverse_g(g_start_ + g_rate_ * (t + drift_ / w * (cos_drift_phase_ - c))) * deg_per_psi_;
+    out[i] =
+        inverse_g(g_start_ + g_rate_ * (t + drift_ / w * (cos_drift_phase_ - c))) * deg_per_psi_;
     const double c_next = c * cd - s * sd;
     s = s * cd + c * sd;
     c = c_next;

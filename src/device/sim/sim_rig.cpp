@@ -96,7 +96,8 @@ SimRig::~SimRig() = default;
 
 void SimRig::compute_ahead() {
   ahead_first_ = produced_;
-  const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlockSamples, total_ - produced_));
+  const auto n =
+      static_cast<std::size_t>(std::min<std::uint64_t>(kBlockSamples, total_ - produced_));
   beams_.resize(n);
   returns_.resize(n);
   ahead_.resize(n);
@@ -139,8 +140,7 @@ void SimRig::compute_chunk(std::size_t first, std::size_t count) {
     Beam& beam = beams_[i];
     beam.origin_m = Eigen::Vector3d::Zero();
     beam.direction = Eigen::Vector3d(c2 * std::cos(q1), std::sin(q2), c2 * std::sin(q1));
-    beam.temperature_c =
-        options_.powered_s + t >= warm_from_s ? warm_c : temperature_c(t);
+    beam.temperature_c = options_.powered_s + t >= warm_from_s ? warm_c : temperature_c(t);
     HsifReading& r = ahead_[i];
     r.temperature_c = beam.temperature_c;
     r.encoder1_count = floor_count(head_deg, azimuth_counts_per_deg_);

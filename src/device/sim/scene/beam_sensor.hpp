@@ -14,20 +14,20 @@ namespace helix::sim {
 struct Beam {
   Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< unit, scan frame (y up, Q1 x→z)
-  double temperature_c = 0.0;  ///< drives the warm-up range drift
+  double temperature_c = 0.0;                            ///< drives the warm-up range drift
   std::uint64_t noise_key = 0;
 };
 
 /// One sample's optical outcome, before the interface quantises and the library filters it.
 struct BeamReturn {
-  double range_m = 0.0;           ///< measured range (noise, mixing, warm-up drift included); 0 = none
-  std::uint8_t amplitude = 0;     ///< 0..255, ≈ logarithmic in received power
-  std::uint8_t ambient = 0;       ///< 0..255
-  bool weak = false;              ///< too little power for a usable range
+  double range_m = 0.0;        ///< measured range (noise, mixing, warm-up drift included); 0 = none
+  std::uint8_t amplitude = 0;  ///< 0..255, ≈ logarithmic in received power
+  std::uint8_t ambient = 0;    ///< 0..255
+  bool weak = false;           ///< too little power for a usable range
   // Ground truth (SPEC §5).
-  std::int32_t surface_id = -1;   ///< surface hit by the central ray, -1 = none
-  double true_range_m = 0.0;      ///< exact range along the central ray, 0 = none
-  bool mixed = false;             ///< the footprint straddled surfaces at different ranges
+  std::int32_t surface_id = -1;  ///< surface hit by the central ray, -1 = none
+  double true_range_m = 0.0;     ///< exact range along the central ray, 0 = none
+  bool mixed = false;            ///< the footprint straddled surfaces at different ranges
 };
 
 /// A pure function of each Beam: no state between calls, so blocks of beams may be measured

@@ -163,7 +163,8 @@ void Optics::measure_beams(std::span<const Beam> beams, std::span<BeamReturn> ou
   for (std::size_t first = 0; first < beams.size(); first += group) {
     const std::size_t m = std::min(group, beams.size() - first);
     for (std::size_t b = 0; b < m; ++b) start_beam(beams[first + b], work[b], &rays[b * n]);
-    raycaster_.cast(std::span<const Ray>(rays.data(), m * n), std::span<RayHit>(hits.data(), m * n));
+    raycaster_.cast(std::span<const Ray>(rays.data(), m * n),
+                    std::span<RayHit>(hits.data(), m * n));
     // Direct returns: each sub-ray's received power first (independent divisions that overlap),
     // then the footprints' sums in sub-ray order.
     std::array<double, kMaxRays> power;

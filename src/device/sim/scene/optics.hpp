@@ -92,8 +92,8 @@ class Optics final : public BeamSensor {
   static constexpr std::size_t kMaxRays = 64;
 
   struct SubRay {
-    double x = 0, y = 0;  ///< position in the beam cross-section, in 1/e² radii
-    double weight = 0;    ///< share of the beam's power
+    double x = 0, y = 0;            ///< position in the beam cross-section, in 1/e² radii
+    double weight = 0;              ///< share of the beam's power
     double ox = 0, oy = 0;          ///< exit offset along u, v (metres)
     double dd = 1, dx = 0, dy = 0;  ///< unit direction along d, u, v
   };

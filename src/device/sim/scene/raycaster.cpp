@@ -115,12 +115,12 @@ struct Raycaster::Impl {
   // Embree geomID → surface, and how its hits are refined.
   struct Geom {
     std::int32_t surface_id = -1;
-    bool flat = false;  // a rectangle or disc: its plane is `normal`·(p − `point`) = 0
+    bool flat = false;      // a rectangle or disc: its plane is `normal`·(p − `point`) = 0
     bool analytic = false;  // sphere or cylinder side: intersect_surface
     Eigen::Vector3d normal = Eigen::Vector3d::Zero(), point = Eigen::Vector3d::Zero();
   };
   std::vector<Geom> geoms;
-  std::vector<UserPrim> user_prims;        // stable: reserved before any pointer is taken
+  std::vector<UserPrim> user_prims;  // stable: reserved before any pointer is taken
   std::size_t triangles = 0;
 
   ~Impl() {
@@ -147,7 +147,8 @@ struct Raycaster::Impl {
     } else if (const auto* d = std::get_if<Disc>(&sg)) {
       info = {surface_id, true, false, d->normal, d->center_m};
     } else {
-      info.analytic = std::holds_alternative<Sphere>(sg) || std::holds_alternative<CylinderSide>(sg);
+      info.analytic =
+          std::holds_alternative<Sphere>(sg) || std::holds_alternative<CylinderSide>(sg);
     }
   }
 
@@ -239,7 +240,8 @@ Raycaster::Raycaster(Scene scene) : impl_(std::make_unique<Impl>()) {
   m.check("building the scene");
   // Two beams' footprints per packet where the CPU traces 16 rays at once (AVX-512), one
   // otherwise (rtcIntersect16 would be split into smaller packets there).
-  packet_size_ = rtcGetDeviceProperty(m.device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) ? 16 : 8;
+  packet_size_ =
+      rtcGetDeviceProperty(m.device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) ? 16 : 8;
 }
 
 Raycaster::~Raycaster() = default;
