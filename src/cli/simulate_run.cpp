@@ -152,6 +152,7 @@ nlohmann::json run_simulation(SimulateRequest o) {
       {"truth", o.truth.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.truth)},
       {"device", dev.name()},
       {"seed", o.sim.seed},
+      {"threads", o.sim.threads},
       {"received", received},
       {"written", out.written()},
       {"dropped", dropped},

@@ -18,8 +18,15 @@ struct SimulateRequest {
   std::string rig = "ar4000-helical";
   bool sampling_time_given = false;  ///< false: derive it from the vertical range (2.4.10)
   AcquisitionParams params;
-  sim::SimOptions sim;
+  sim::SimOptions sim = all_cores();  ///< as fast as the machine allows (the samples are the same)
   sim::OpticsOptions optics;
+
+ private:
+  static sim::SimOptions all_cores() {
+    sim::SimOptions s;
+    s.threads = 0;
+    return s;
+  }
 };
 
 /// Adds the flags shared by `simulate` and `demo`: --rig and the acquisition, simulator and
