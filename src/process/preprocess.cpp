@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/e2_unwrap.hpp"
 #include "process/slow_angle_trig.hpp"
 
 namespace helix::process {
@@ -57,9 +58,12 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
 
   // Pass 2 (Table 3.3 → 3.4): consecutive samples with the same RawE1 fall into the same cell and
   // are averaged there. A skipped count leaves its cell empty — a hole, never a shift.
+  // E2 wraps 359.99° → 0° where the mirror passes its index (mid-scan), so it is unwrapped along
+  // the stream first: a cell of 359.9° and 0.1° averages to 0°, not 180°.
   std::size_t tour = 0;
   std::uint32_t previous = 0;
   bool started = false;
+  E2Unwrapper unwrap_e2;
   for (const Sample& s : samples) {
     if (!placeable(s, counts)) {
       ++result.unplaced_samples;
@@ -68,16 +72,17 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
     if (started && s.raw_e1 < previous) ++tour;  // a new tour starts where RawE1 wraps
     started = true;
     previous = s.raw_e1;
+    const double e2_deg = unwrap_e2(s.e2_deg);
     const std::size_t k = tour * counts + (s.raw_e1 - 1);
     ++n_samples[k];
     if (has_range(s)) {
       range[k] += s.range_m;
-      e2[k] += s.e2_deg;
+      e2[k] += e2_deg;
       amplitude[k] += static_cast<float>(s.amplitude);
       ++n_ranged[k];
     } else {
       if (e2_unranged.empty()) e2_unranged.assign(grid.size(), 0.0);
-      e2_unranged[k] += s.e2_deg;
+      e2_unranged[k] += e2_deg;
       ++result.no_range_samples;
     }
   }
@@ -109,9 +114,12 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
     for (std::uint32_t j = 0; j < counts; ++j, ++k) {
       q1[k] = q1_of_col[j];
       if (n_samples[k] == 0) continue;
-      // The cell's elevation: over its ranged samples, or over all when none had a range.
-      e2[k] = n_ranged[k] > 0 ? e2[k] / n_ranged[k] : e2_unranged[k] / n_samples[k];
-      q2[k] = q2_factor * e2[k] + q2_offset;  // SPEC §1: Q2 = factor × E2 + offset
+      // The cell's elevation: over its ranged samples, or over all when none had a range; the
+      // channel keeps the encoder's [0, 360).
+      e2[k] = reduce_e2_deg(n_ranged[k] > 0 ? e2[k] / n_ranged[k] : e2_unranged[k] / n_samples[k]);
+      // SPEC §1: Q2 = factor × E2 + offset, with E2 as the mirror's signed turn (345° is −15°),
+      // so the elevation runs continuously through the index.
+      q2[k] = q2_factor * signed_e2_deg(e2[k]) + q2_offset;
       if (n_ranged[k] == 0) continue;
       const double r = range[k] / n_ranged[k];
       range[k] = r;

@@ -1,7 +1,9 @@
 #pragma once
 /// The thesis' preprocessing program (3.3.1) as one stage: jump check, repeat averaging, tours at
-/// the RawE1 wrap, polar → Cartesian, into an organized helix Grid. A missing encoder position is an
-/// empty cell (a hole), never a shift.
+/// the RawE1 wrap, polar → Cartesian, into an organized helix Grid. A missing encoder position is
+/// an empty cell (a hole), never a shift. E2 is averaged across its 360° → 0° wrap (channel e2_deg
+/// in [0, 360)); Q2 is the beam's elevation from the mirror's signed turn (E2 ≥ 180° counts as E2 −
+/// 360°).
 
 #include <cstdint>
 #include <span>

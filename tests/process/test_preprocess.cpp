@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -136,7 +137,8 @@ TEST(Preprocess, InvalidCellsHaveNoCoordinates) {
 }
 
 TEST(Preprocess, EveryPointMatchesTheDirectEquationsOnALongHelix) {
-  // 40 000 samples at 460 °/s, 3.4 revolutions: each cell's x, y, z against Eqs. 3.21–3.24 computed directly.
+  // 40 000 samples at 460 °/s, 3.4 revolutions: each cell's x, y, z against Eqs. 3.21–3.24 computed
+  // directly.
   std::vector<Sample> s;
   for (int i = 0; i < 40000; ++i) {
     const double t = i / 15000.0;
@@ -164,6 +166,88 @@ TEST(Preprocess, EveryPointMatchesTheDirectEquationsOnALongHelix) {
   EXPECT_LT(worst, 1e-11);
   EXPECT_EQ(r.jumps.jumps, 0u);
   EXPECT_EQ(g.rows(), 4u);
+}
+
+TEST(Preprocess, ACellStraddlingTheE2WrapAveragesAcrossIt) {
+  // The mirror passes its index (E2 359.99° → 0°) while RawE1 repeats. A plain mean of 359.7,
+  // 359.9 and 0.2 is 239.93° (Q2 = 479.9°: a point far above the horizon); across the wrap it is
+  // 359.9333° = −0.0667° of mirror, Q2 = −0.1333°: just below the horizon.
+  const double r_m = 4.0;
+  for (const auto& e2s : {std::vector<double>{359.7, 359.9, 0.2},     // mirror turning up
+                          std::vector<double>{0.2, 359.9, 359.7}}) {  // or down
+    std::vector<Sample> s;
+    for (double e2 : e2s) s.push_back(make(1538, r_m * 1000.0, e2, 50));  // Q1 = 90°
+    const auto r = preprocess(s, default_rig_profile());
+    const std::size_t k = 1537;
+    ASSERT_EQ(r.grid.get<std::uint8_t>(channel::kValid)[k], 1);
+    const double mean_mirror_deg = (-0.3 - 0.1 + 0.2) / 3.0;
+    EXPECT_NEAR(r.grid.get<double>(channel::kE2Deg)[k], 360.0 + mean_mirror_deg, 1e-9);
+    const double q2 = 2.0 * mean_mirror_deg * std::numbers::pi / 180.0;
+    EXPECT_NEAR(r.grid.get<double>(channel::kQ2Rad)[k], q2, 1e-12);
+    EXPECT_NEAR(r.grid.get<double>(channel::kYM)[k], r_m * std::sin(q2), 1e-12);
+    EXPECT_LT(r.grid.get<double>(channel::kYM)[k], 0.0);
+    EXPECT_NEAR(r.grid.get<double>(channel::kZM)[k], r_m * std::cos(q2), 1e-12);
+  }
+  // A cell whose mean lands on the index itself reads 0°, not 360°.
+  const auto r = preprocess(std::vector<Sample>{make(7, 1000, 359.9, 1), make(7, 1000, 0.1, 1)},
+                            default_rig_profile());
+  EXPECT_NEAR(r.grid.get<double>(channel::kE2Deg)[6], 0.0, 1e-12);
+  EXPECT_NEAR(r.grid.get<double>(channel::kQ2Rad)[6], 0.0, 1e-12);
+}
+
+TEST(Preprocess, AScanWhoseE2RunsThroughZeroHasContinuousTrueElevations) {
+  // As the virtual rig scans 60° (docs/virtual-rig.md): E2 starts at 345° (beam −30°), passes
+  // the index (beam horizontal) and ends at 15° (beam +30°). Here the mirror turns 15 °/s so
+  // 2 s suffice; the head turns 460 °/s at 15 000 samples/s (~2 samples a count).
+  for (const double factor : {2.0, 1.0}) {
+    SCOPED_TRACE(factor);
+    RigProfile rig;
+    rig.elevation_per_mirror_deg = factor;
+    const double rate_hz = 15000.0, mirror_deg_s = 15.0;
+    std::vector<Sample> s;
+    std::vector<double>
+        true_q2;  // the beam's elevation at each sample, from the signed mirror turn
+    for (int i = 0; i < 30000; ++i) {
+      const double t = i / rate_hz;
+      const double mirror_deg = -15.0 + mirror_deg_s * t;
+      const double azimuth_deg = std::fmod(460.0 * t, 360.0);
+      s.push_back(make(static_cast<std::uint32_t>(azimuth_deg / 360.0 * 6152.0) + 1, 3000.0,
+                       mirror_deg < 0 ? mirror_deg + 360.0 : mirror_deg, 80));
+      true_q2.push_back(factor * mirror_deg * std::numbers::pi / 180.0);
+    }
+    const auto r = preprocess(s, rig);
+    const Grid& g = r.grid;
+    ASSERT_EQ(r.jumps.jumps, 0u);
+    const auto q2 = g.get<double>(channel::kQ2Rad);
+    const auto y = g.get<double>(channel::kYM);
+    const auto valid = g.get<std::uint8_t>(channel::kValid);
+    // Each cell's Q2 is the mean true elevation of the samples that fell into it.
+    std::vector<double> sum(g.size(), 0.0);
+    std::vector<int> n(g.size(), 0);
+    for (std::size_t i = 0, tour = 0; i < s.size(); ++i) {
+      if (i > 0 && s[i].raw_e1 < s[i - 1].raw_e1) ++tour;
+      const std::size_t k = tour * 6152 + s[i].raw_e1 - 1;
+      sum[k] += true_q2[i];
+      ++n[k];
+    }
+    double previous = -1e9, largest_step = 0.0, worst = 0.0;
+    std::size_t cells = 0;
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      if (!valid[k]) continue;
+      worst = std::max(worst, std::fabs(q2[k] - sum[k] / n[k]));
+      if (cells++ > 0) largest_step = std::max(largest_step, std::fabs(q2[k] - previous));
+      EXPECT_GE(q2[k], previous) << k;  // the helix only climbs
+      EXPECT_EQ(y[k] < 0.0, q2[k] < 0.0) << k;
+      previous = q2[k];
+    }
+    EXPECT_LT(worst, 1e-9);
+    // Neighbouring cells are a count (~0.13 ms, 0.002° of mirror) apart, never a wrap apart.
+    EXPECT_LT(largest_step, factor * 0.01 * std::numbers::pi / 180.0);
+    EXPECT_NEAR(q2[g.index(0, s.front().raw_e1 - 1)], -factor * 15.0 * std::numbers::pi / 180,
+                1e-4);
+    EXPECT_NEAR(previous, factor * 15.0 * std::numbers::pi / 180, 1e-3);
+    EXPECT_GT(cells, 10000u);
+  }
 }
 
 TEST(Preprocess, EmptyInputGivesAnEmptyGrid) {

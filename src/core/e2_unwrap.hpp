@@ -1,0 +1,52 @@
+#pragma once
+/// The elevation encoder angle E2 runs 0..360° from the mirror's index and wraps 359.99° → 0° where
+/// the mirror passes it — mid-scan, with the beam horizontal (SPEC §1). Averages, extents and
+/// elevations must be taken across that wrap: these helpers unwrap E2 along a sample stream and
+/// map it back.
+
+namespace helix {
+
+/// Unwraps E2 along a stream: adds whole turns so that consecutive values differ by less than
+/// 180°. The mirror turns ~1.5 °/s, so a larger step between two samples can only be the wrap.
+class E2Unwrapper {
+ public:
+  /// The next E2 (degrees, any turn) → the continuous value (the first one is kept as it is).
+  double operator()(double e2_deg) {
+    double v = e2_deg + turns_deg_;
+    if (started_) {
+      if (v - previous_deg_ < -180.0) {
+        turns_deg_ += 360.0;
+        v += 360.0;
+      } else if (v - previous_deg_ > 180.0) {
+        turns_deg_ -= 360.0;
+        v -= 360.0;
+      }
+    }
+    started_ = true;
+    previous_deg_ = v;
+    return v;
+  }
+
+ private:
+  double turns_deg_ = 0.0;  // a multiple of 360
+  double previous_deg_ = 0.0;
+  bool started_ = false;
+};
+
+/// An unwrapped E2 back into the encoder's [0, 360). Values stay within a few turns of the
+/// stream's first, so subtracting whole turns is cheaper than fmod and exact for [0, 720).
+inline double reduce_e2_deg(double e2_deg) {
+  while (e2_deg >= 360.0) e2_deg -= 360.0;
+  while (e2_deg < 0.0) e2_deg += 360.0;
+  return e2_deg < 360.0 ? e2_deg : 0.0;  // −1e-17 + 360 rounds to 360
+}
+
+/// E2 as the mirror's signed turn from its index, [−180, 180): 345° is −15°. Q2 = factor × this +
+/// offset is then the beam's elevation, continuous through the index (2 × 345° = 690° would point
+/// the same way only for a whole factor, and is not an elevation).
+inline double signed_e2_deg(double e2_deg) {
+  const double e = reduce_e2_deg(e2_deg);
+  return e >= 180.0 ? e - 360.0 : e;
+}
+
+}  // namespace helix
