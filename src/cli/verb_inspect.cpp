@@ -10,12 +10,12 @@
 #include "cli/common.hpp"
 #include "cli/verbs.hpp"
 #include "core/error.hpp"
+#include "core/jump_counter.hpp"
 #include "io/format_detect.hpp"
 #include "io/hxs_reader.hpp"
 #include "io/hxs_summary.hpp"
 #include "io/ply_reader.hpp"
 #include "io/thesis_text.hpp"
-#include "process/jump_check.hpp"
 
 namespace helix::cli {
 
@@ -153,8 +153,9 @@ nlohmann::json text_summary(const io::ThesisText& t, const std::string& path) {
     a_min = std::min<int>(a_min, s.amplitude);
     a_max = std::max<int>(a_max, s.amplitude);
   }
-  const auto jumps = process::check_jumps(
-      t.samples, static_cast<std::uint32_t>(default_rig_profile().azimuth_counts_per_rev));
+  JumpCounter counter(static_cast<std::uint32_t>(default_rig_profile().azimuth_counts_per_rev), 20);
+  for (const Sample& s : t.samples) counter.add(s);
+  const JumpReport& jumps = counter.report();
   j["range_mm"] = {r_min * 1000.0, r_max * 1000.0};
   j["e2_deg"] = {e2_min, e2_max};
   j["amplitude"] = {a_min, a_max};

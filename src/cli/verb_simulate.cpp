@@ -18,8 +18,8 @@
 #include "cli/verbs.hpp"
 #include "core/acquisition_params.hpp"
 #include "core/error.hpp"
+#include "core/jump_counter.hpp"
 #include "core/rig_profile.hpp"
-#include "device/hsif/jump_counter.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/scene/optics.hpp"
 #include "device/sim/scene/truth.hpp"
@@ -134,7 +134,7 @@ int simulate(SimulateOptions& o) {
 
   const auto t0 = std::chrono::steady_clock::now();
   dev.start();
-  hsif::JumpCounter jumps(static_cast<std::uint32_t>(rig.azimuth_counts_per_rev));
+  JumpCounter jumps(static_cast<std::uint32_t>(rig.azimuth_counts_per_rev));
   std::uint64_t received = 0, dropped = 0, gaps = 0;
   ProgressBar bar("simulate", dev.total_samples());
   SampleBlock block;
@@ -142,7 +142,7 @@ int simulate(SimulateOptions& o) {
     received += block.samples.size();
     dropped += block.lost_before;
     gaps += block.lost_before > 0;
-    for (const Sample& s : block.samples) jumps.add(s.raw_e1);
+    for (const Sample& s : block.samples) jumps.add(s);
     out.append(block);
     if (truth) {
       // The truth file lists the written samples, in the order the output holds them.

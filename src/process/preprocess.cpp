@@ -43,7 +43,9 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
   PreprocessResult result;
   result.input_samples = samples.size();
   // Pass 1 (Eq. 3.20): jumps and the number of tours, which sizes the grid.
-  result.jumps = check_jumps(samples, counts, static_cast<std::size_t>(options.max_reported_jumps));
+  JumpCounter jumps(counts, static_cast<std::size_t>(options.max_reported_jumps));
+  for (const Sample& s : samples) jumps.add(s);
+  result.jumps = jumps.report();
 
   Grid grid(result.jumps.tours, counts, /*helix=*/true);
   grid.set_col_step_rad(2.0 * std::numbers::pi / counts);  // Eq. 3.26

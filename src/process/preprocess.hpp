@@ -9,10 +9,10 @@
 #include <span>
 
 #include "core/grid.hpp"
+#include "core/jump_counter.hpp"
 #include "core/params.hpp"
 #include "core/rig_profile.hpp"
 #include "core/sample.hpp"
-#include "process/jump_check.hpp"
 
 namespace helix::process {
 

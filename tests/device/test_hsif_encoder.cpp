@@ -4,7 +4,6 @@
 
 #include "core/error.hpp"
 #include "device/hsif/encoder_unwrapper.hpp"
-#include "device/hsif/jump_counter.hpp"
 
 namespace helix::hsif {
 namespace {
@@ -147,22 +146,6 @@ TEST(HsifEncoder, ResetForgetsHistory) {
 TEST(HsifEncoder, RejectsNonsense) {
   EXPECT_THROW(EncoderUnwrapper(1, 8), Error);
   EXPECT_THROW(EncoderUnwrapper(100, 40), Error);
-}
-
-}  // namespace
-}  // namespace helix::hsif
-
-namespace helix::hsif {
-namespace {
-
-TEST(HsifJumpCounter, Equation320AndTours) {
-  JumpCounter c(6152);
-  for (std::uint32_t v : {1u, 1u, 2u, 3u, 5u, 6u, 6152u, 1u, 2u, 6150u, 6151u, 3u}) c.add(v);
-  // 3→5 skips 4; 6→6152 skips a turn's worth; 2→6150; 6151→3 skips 6152, 1, 2.
-  EXPECT_EQ(c.jumps(), 4u);
-  EXPECT_EQ(c.tours(), 3u);  // wraps at 6152→1 and 6151→3
-  EXPECT_EQ(c.largest_jump_counts(), 6148u);
-  EXPECT_EQ(c.samples(), 12u);
 }
 
 }  // namespace

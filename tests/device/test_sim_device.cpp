@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "device/hsif/jump_counter.hpp"
+#include "core/jump_counter.hpp"
 #include "device/sim/sim_device.hpp"
 #include "fake_beam_sensor.hpp"
 
@@ -118,8 +118,8 @@ TEST(SimDevice, SlowConsumerOverflowsAndEveryLostSampleIsCounted) {
   // ≈ what the reader can take in 5 s plus the buffer it drains afterwards.
   EXPECT_NEAR(static_cast<double>(run.samples.size()), 8000 * 5.0 + 5000, 3000);
   // The overflow breaks RawE1's continuity (Table 2.8) — but at a gap the reader is told of.
-  hsif::JumpCounter jumps(6152);
-  for (const Sample& x : run.samples) jumps.add(x.raw_e1);
+  JumpCounter jumps(6152);
+  for (const Sample& x : run.samples) jumps.add(x);
   std::uint64_t gaps = 0;
   for (const auto& b : run.blocks) gaps += b.lost_before > 0;
   EXPECT_GT(gaps, 10u);
@@ -139,8 +139,8 @@ TEST(SimDevice, LargeBufferAbsorbsTheSlowConsumer) {
   const Drained run = drain(*dev);
   EXPECT_EQ(run.lost, 0u);
   EXPECT_EQ(run.samples.size(), dev->total_samples());  // 3 s at 12048.19 samples/s (83 µs)
-  hsif::JumpCounter jumps(6152);
-  for (const Sample& x : run.samples) jumps.add(x.raw_e1);
+  JumpCounter jumps(6152);
+  for (const Sample& x : run.samples) jumps.add(x);
   EXPECT_EQ(jumps.jumps(), 0u);  // 12000 samples/s is above 460 °/s's no-jump rate
 }
 

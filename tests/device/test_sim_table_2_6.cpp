@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "device/hsif/jump_counter.hpp"
+#include "core/jump_counter.hpp"
 #include "device/sim/sim_device.hpp"
 #include "fake_beam_sensor.hpp"
 
@@ -41,12 +41,12 @@ Result scan(double speed, double rate, std::int64_t seed) {
   dev.open();
   dev.configure(p);
   dev.start();
-  hsif::JumpCounter counter(6152);
+  JumpCounter counter(6152);
   SampleBlock blk;
   Result r;
   while (dev.read(blk, std::chrono::milliseconds(0))) {
     EXPECT_EQ(blk.lost_before, 0u);
-    for (const Sample& s : blk.samples) counter.add(s.raw_e1);
+    for (const Sample& s : blk.samples) counter.add(s);
   }
   r.jumps = counter.jumps();
   r.tours = counter.tours();

@@ -1,4 +1,3 @@
-helix_test(test_jump_check SOURCES test_jump_check.cpp LIBS helix_process)
 helix_test(test_preprocess SOURCES test_preprocess.cpp LIBS helix_process)
 helix_test(test_slow_angle_trig SOURCES test_slow_angle_trig.cpp LIBS helix_process)
 helix_test(test_report SOURCES test_report.cpp LIBS helix_process)
