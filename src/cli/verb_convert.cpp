@@ -1,5 +1,6 @@
 /// `helixscan convert FILE -o FILE.{ply,obj,pcd,xyz,csv,txt,hxs}`: between the formats helixscan
-/// reads and writes (SPEC §7, §8). A raw scan becomes points through preprocessing (3.3.1).
+/// reads and writes (SPEC §7, §8). A raw scan becomes points through preprocessing (3.3.1); a
+/// real-sensor organized scan is already points.
 
 #include <fmt/core.h>
 
@@ -11,6 +12,7 @@
 #include "io/file_util.hpp"
 #include "io/format_detect.hpp"
 #include "io/hxs_writer.hpp"
+#include "io/organized_scan.hpp"
 #include "io/ply_reader.hpp"
 #include "io/point_cloud.hpp"
 #include "io/preprocessed_text.hpp"
@@ -68,6 +70,22 @@ int run_convert(const ConvertArgs& args) {
     return 0;
   }
 
+  if (in_format == io::FileFormat::organized) {
+    // A real-sensor scan is already Cartesian: its valid cells are the points, in grid order.
+    if (!is_cloud_extension(ext))
+      throw Error::usage(args.output,
+                         "a real-sensor scan converts to .ply, .obj, .pcd, .xyz or "
+                         ".csv, not ." +
+                             ext);
+    const Grid grid = io::read_organized_scan(args.input);
+    const io::PointCloud cloud = io::cloud_from_grid(grid);
+    io::write_cloud(args.output, cloud, {args.ascii});
+    fmt::print("{} → {}: {} ({} × {} grid), {}\n", args.input, args.output,
+               io::describe(io::detect_organized_format(args.input)), grid.rows(), grid.cols(),
+               describe(cloud.size(), "points"));
+    return 0;
+  }
+
   const io::RawScan scan = io::load_raw_scan(args.input, rig);
   if (is_cloud_extension(ext) || (ext == "txt" && args.preprocessed)) {
     const process::PreprocessResult pre = process::preprocess(scan.samples, scan.rig);
@@ -100,8 +118,9 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
   CLI::App* sub = app.add_subcommand(
       "convert",
       "Convert between formats: a raw scan (.hxs, thesis text) to points (.ply .obj .pcd .xyz "
-      ".csv, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY to "
-      "the other point formats");
+      ".csv, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY or a "
+      "real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV) to the point "
+      "formats");
   sub->add_option("input", args->input, "file to convert (recognised by content)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -9,11 +9,14 @@
 
 #include "cli/common.hpp"
 #include "cli/verbs.hpp"
+#include "core/e2_unwrap.hpp"
 #include "core/error.hpp"
 #include "core/jump_counter.hpp"
 #include "io/format_detect.hpp"
 #include "io/hxs_reader.hpp"
 #include "io/hxs_summary.hpp"
+#include "io/organized_scan.hpp"
+#include "io/organized_summary.hpp"
 #include "io/ply_reader.hpp"
 #include "io/thesis_text.hpp"
 
@@ -143,13 +146,17 @@ nlohmann::json text_summary(const io::ThesisText& t, const std::string& path) {
                       {"first_data_line", t.first_data_line}};
   if (t.samples.empty()) return j;
   double r_min = t.samples[0].range_m, r_max = r_min;
-  double e2_min = t.samples[0].e2_deg, e2_max = e2_min;
+  // E2 runs through 0° where the mirror passes its index: its extent is the arc swept, unwrapped
+  // along the stream (345° .. 15°, 30° of mirror), not min..max of the values (0° .. 359.99°).
+  E2Unwrapper unwrap_e2;
+  double e2_min = unwrap_e2(t.samples[0].e2_deg), e2_max = e2_min;
   int a_min = 255, a_max = 0;
   for (const Sample& s : t.samples) {
     r_min = std::min(r_min, s.range_m);
     r_max = std::max(r_max, s.range_m);
-    e2_min = std::min(e2_min, s.e2_deg);
-    e2_max = std::max(e2_max, s.e2_deg);
+    const double e2 = unwrap_e2(s.e2_deg);
+    e2_min = std::min(e2_min, e2);
+    e2_max = std::max(e2_max, e2);
     a_min = std::min<int>(a_min, s.amplitude);
     a_max = std::max<int>(a_max, s.amplitude);
   }
@@ -157,7 +164,11 @@ nlohmann::json text_summary(const io::ThesisText& t, const std::string& path) {
   for (const Sample& s : t.samples) counter.add(s);
   const JumpReport& jumps = counter.report();
   j["range_mm"] = {r_min * 1000.0, r_max * 1000.0};
-  j["e2_deg"] = {e2_min, e2_max};
+  const double sweep_deg = e2_max - e2_min;
+  j["e2_deg"] = sweep_deg >= 360.0
+                    ? nlohmann::json::array({0.0, 360.0})
+                    : nlohmann::json::array({reduce_e2_deg(e2_min), reduce_e2_deg(e2_max)});
+  j["e2_sweep_deg"] = sweep_deg;
   j["amplitude"] = {a_min, a_max};
   j["tours"] = jumps.tours;
   j["jumps"] = jumps.jumps;
@@ -183,8 +194,9 @@ void print_text(const nlohmann::json& s) {
   if (!s.contains("tours")) return;
   fmt::print("range           {:.3f} .. {:.3f} mm\n", s["range_mm"][0].get<double>(),
              s["range_mm"][1].get<double>());
-  fmt::print("E2 angle        {:.6f} .. {:.6f} deg\n", s["e2_deg"][0].get<double>(),
-             s["e2_deg"][1].get<double>());
+  const double e2_from = s["e2_deg"][0].get<double>(), e2_to = s["e2_deg"][1].get<double>();
+  fmt::print("E2 angle        {:.6f} .. {:.6f} deg ({:.6f} deg of mirror turn{})\n", e2_from, e2_to,
+             s["e2_sweep_deg"].get<double>(), e2_from > e2_to ? ", through the index at 0" : "");
   fmt::print("amplitude       {} .. {}\n", s["amplitude"][0].get<int>(), s["amplitude"][1].get<int>());
   fmt::print("tours           {}\n", s.at("tours").get<std::uint64_t>());
   fmt::print("jumps           {} (largest {} counts; Eq. 3.20 with 6152 counts/rev)\n",
@@ -228,8 +240,38 @@ void print_ply(const nlohmann::json& s) {
              s.at("triangles").get<std::uint64_t>());
 }
 
+void print_organized(const nlohmann::json& s) {
+  fmt::print("file            {} ({} bytes)\n", s.at("file").get<std::string>(),
+             s.at("bytes").get<std::uint64_t>());
+  fmt::print("format          {}, organized ({})\n", s.at("description").get<std::string>(),
+             s.at("format").get<std::string>());
+  fmt::print("grid            {} × {} (rows × cols), {} valid points of {} cells\n",
+             s.at("rows").get<std::uint64_t>(), s.at("cols").get<std::uint64_t>(),
+             s.at("valid_points").get<std::uint64_t>(), s.at("cells").get<std::uint64_t>());
+  std::string channels;
+  for (const auto& c : s.at("channels"))
+    channels += (channels.empty() ? "" : " ") + c.at("name").get<std::string>() + ":" +
+                c.at("type").get<std::string>();
+  fmt::print("channels        {}\n", channels);
+  if (const auto& e = s.at("extents_m"); !e.is_null())
+    fmt::print("extents         x {:.3f} .. {:.3f}, y {:.3f} .. {:.3f}, z {:.3f} .. {:.3f} m\n",
+               e["x"][0].get<double>(), e["x"][1].get<double>(), e["y"][0].get<double>(),
+               e["y"][1].get<double>(), e["z"][0].get<double>(), e["z"][1].get<double>());
+  if (const auto& r = s.at("range_m"); !r.is_null())
+    fmt::print("range           {:.3f} .. {:.3f} m\n", r[0].get<double>(), r[1].get<double>());
+}
+
 int inspect(const InspectOptions& o) {
   const io::FileFormat format = io::detect_format(o.file);
+  if (format == io::FileFormat::organized) {
+    const nlohmann::json summary = io::organized_summary(
+        io::read_organized_scan(o.file), io::detect_organized_format(o.file), o.file);
+    if (o.json)
+      print_json(summary);
+    else
+      print_organized(summary);
+    return 0;
+  }
   if (format == io::FileFormat::hxs) {
     const nlohmann::json summary = io::recording_summary(io::read_recording(o.file), o.file);
     if (o.json)
@@ -241,7 +283,8 @@ int inspect(const InspectOptions& o) {
   if (format == io::FileFormat::unknown)
     throw Error::input(o.file,
                        "not a file helixscan reads: expected a .hxs recording, the "
-                       "thesis' acquisition text or PLY");
+                       "thesis' acquisition text, PLY, or a real-sensor scan (3DTK .3d, Ouster "
+                       "pcap with its .json, PCD, SICK scan CSV)");
   const nlohmann::json summary = format == io::FileFormat::ply
                                      ? ply_summary(io::read_ply(o.file), o.file)
                                      : text_summary(io::read_thesis_text(o.file, default_rig_profile()), o.file);
@@ -262,7 +305,9 @@ void add_inspect_verb(CLI::App& app, VerbResult& result) {
       "inspect",
       "Describe a file; for a recording: header, chunks, samples, gaps, and what a cut "
       "or damaged recording still holds");
-  cmd->add_option("FILE", options->file, "recording (.hxs), thesis text or PLY (by content)")
+  cmd->add_option("FILE", options->file,
+                  "recording (.hxs), thesis text, PLY, or a real-sensor scan: 3DTK .3d, Ouster "
+                  "pcap (+ .json), PCD, SICK scan CSV (by content)")
       ->required();
   cmd->add_flag("--json", options->json, "print the description as JSON");
   cmd->callback([&result, options] {

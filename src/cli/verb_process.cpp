@@ -12,6 +12,8 @@
 #include "cli/verbs.hpp"
 #include "io/cloud_writer.hpp"
 #include "io/file_util.hpp"
+#include "io/format_detect.hpp"
+#include "io/organized_scan.hpp"
 #include "io/point_cloud.hpp"
 #include "io/preprocessed_text.hpp"
 #include "io/raw_scan.hpp"
@@ -40,6 +42,18 @@ int run_process(const ProcessArgs& args) {
   process::PreprocessOptions::params().validate(args.preprocess);
   std::map<std::string, double> timing_ms;
   ProgressBar progress("process", 3);
+
+  // Preprocessing (3.3.1) turns raw helix samples into points; a real-sensor scan is points
+  // already, and no stage after preprocessing runs here yet, so there is nothing to do with it.
+  if (io::detect_format(args.input) == io::FileFormat::organized)
+    throw Error::input(args.input,
+                       std::string("is a real-sensor organized scan (") +
+                           io::describe(io::detect_organized_format(args.input)) +
+                           ") whose points are already Cartesian; `process` preprocesses a raw "
+                           "helix scan: a .hxs recording or the thesis' acquisition text. For this "
+                           "scan's points use `helixscan convert " + args.input +
+                           " -o points.ply`, for what it holds `helixscan inspect " + args.input +
+                           "`");
 
   auto t = std::chrono::steady_clock::now();
   std::optional<RigProfile> rig;

@@ -29,6 +29,13 @@ std::vector<std::string> Grid::channel_names() const {
   return names;
 }
 
+const char* Grid::channel_type(std::string_view name) const {
+  const Channel* c = find_channel(name);
+  if (!c) throw Error::usage("grid", "no channel '" + std::string(name) + "'");
+  static constexpr const char* kTypes[] = {"f64", "f32", "u8", "i32"};  // the order of Data
+  return kTypes[c->data.index()];
+}
+
 std::size_t Grid::right(std::size_t k, std::size_t step) const {
   if (helix_) return k + step < size() ? k + step : npos;
   const std::size_t col = k % cols_;

@@ -72,6 +72,8 @@ class Grid {
   bool has(std::string_view name) const { return find_channel(name) != nullptr; }
   void remove(std::string_view name);
   std::vector<std::string> channel_names() const;
+  /// The channel's element type: "f64", "f32", "u8" or "i32"; throws Error::usage when missing.
+  const char* channel_type(std::string_view name) const;
 
   // Neighbours of cell k, or npos where there is none. On a helix the horizontal neighbours run
   // across the tour seam (k±1); otherwise they stay within the row.

@@ -30,6 +30,7 @@ helix_library(io
     pcd_grid.cpp
     sick_csv_reader.cpp
     organized_scan.cpp
+    organized_summary.cpp
   PUBLIC_DEPS helix_core
   PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf
 )

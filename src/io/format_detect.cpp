@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "io/hxs_format.hpp"
+#include "io/organized_scan.hpp"
 
 namespace helix::io {
 
@@ -81,6 +82,8 @@ const char* to_string(FileFormat format) {
       return "thesis_text";
     case FileFormat::ply:
       return "ply";
+    case FileFormat::organized:
+      return "organized";
     case FileFormat::unknown:
       return "unknown";
   }
@@ -96,6 +99,9 @@ FileFormat detect_format_bytes(std::span<const std::byte> head) {
   const std::string_view magic(reinterpret_cast<const char*>(hxs::kMagic.data()), 4);
   if (text.starts_with(magic)) return FileFormat::hxs;
   if (text.starts_with("ply\n") || text.starts_with("ply\r\n")) return FileFormat::ply;
+  // Before the thesis text: an ASCII PCD of four fields or a .3d with reflectances is also
+  // header lines followed by rows of four numbers.
+  if (detect_organized_format_bytes(text) != OrganizedFormat::unknown) return FileFormat::organized;
   if (looks_like_thesis_text(text, whole)) return FileFormat::thesis_text;
   return FileFormat::unknown;
 }

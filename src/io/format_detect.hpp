@@ -7,9 +7,10 @@
 
 namespace helix::io {
 
-enum class FileFormat { hxs, thesis_text, ply, unknown };
+/// `organized`: a real-sensor organized scan (io/organized_scan.hpp says which).
+enum class FileFormat { hxs, thesis_text, ply, organized, unknown };
 
-/// "hxs", "thesis_text", "ply", "unknown".
+/// "hxs", "thesis_text", "ply", "organized", "unknown".
 const char* to_string(FileFormat format);
 
 /// Looks at the first bytes of `path`. Throws Error::input naming the file when it cannot be read.

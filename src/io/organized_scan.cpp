@@ -80,8 +80,28 @@ const char* to_string(OrganizedFormat format) {
   return "unknown";
 }
 
+const char* describe(OrganizedFormat format) {
+  switch (format) {
+    case OrganizedFormat::uos3d:
+      return "3DTK scan (.3d)";
+    case OrganizedFormat::ouster_pcap:
+      return "Ouster libpcap capture";
+    case OrganizedFormat::pcd:
+      return "PCD point cloud";
+    case OrganizedFormat::sick_csv:
+      return "SICK scan CSV";
+    case OrganizedFormat::unknown:
+      break;
+  }
+  return "unknown";
+}
+
 OrganizedFormat detect_organized_format(const std::string& path) {
-  const std::string head = read_head(path);
+  return detect_organized_format_bytes(read_head(path));
+}
+
+OrganizedFormat detect_organized_format_bytes(std::string_view head) {
+  if (head.size() > kHeadBytes) head = head.substr(0, kHeadBytes);
   const auto* bytes = reinterpret_cast<const unsigned char*>(head.data());
   if (looks_like_pcap(std::span<const unsigned char>(bytes, head.size())))
     return OrganizedFormat::ouster_pcap;

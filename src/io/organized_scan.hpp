@@ -3,6 +3,7 @@
 /// PCD, SICK scan CSV), recognised by content, into a non-helix Grid.
 
 #include <string>
+#include <string_view>
 
 #include "core/grid.hpp"
 
@@ -16,6 +17,11 @@ const char* to_string(OrganizedFormat format);
 /// By the first bytes: the libpcap magic, a PCD header keyword, the 3DTK "COLS x ROWS" line, or a
 /// SICK scan line. Throws Error::input naming the file when it cannot be read.
 OrganizedFormat detect_organized_format(const std::string& path);
+/// The same on a file's first bytes (up to 64 KiB are looked at).
+OrganizedFormat detect_organized_format_bytes(std::string_view head);
+
+/// What the format is, for people: "Ouster libpcap capture", "PCD point cloud", ….
+const char* describe(OrganizedFormat format);
 
 /// The metadata an Ouster capture needs: the capture's path with its extension replaced by .json.
 std::string ouster_metadata_path(const std::string& pcap_path);

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "io/hxs_reader.hpp"
+#include "io/organized_scan.hpp"
 #include "io/thesis_text.hpp"
 
 namespace helix::io {
@@ -40,6 +41,11 @@ RawScan load_raw_scan(const std::string& path, const std::optional<RigProfile>& 
     case FileFormat::ply:
       throw Error::input(path, "is a PLY point cloud, not a raw scan: expected a .hxs recording "
                                "or the thesis' acquisition text");
+    case FileFormat::organized:
+      throw Error::input(path, std::string("is a real-sensor organized scan (") +
+                                   describe(detect_organized_format(path)) +
+                                   ") of Cartesian points, not a raw helix scan: expected a .hxs "
+                                   "recording or the thesis' acquisition text");
     case FileFormat::unknown: break;
   }
   throw Error::input(path, "unrecognised format: expected a .hxs recording or the thesis' "

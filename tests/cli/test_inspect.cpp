@@ -108,6 +108,22 @@ TEST(Inspect, OtherFormatsGiveTheirNameAndSize) {
   EXPECT_EQ(j.at("bytes"), 20);
 }
 
+TEST(Inspect, ThesisTextE2ExtentIsTheArcThroughTheIndex) {
+  // The mirror passes its index mid-scan: E2 345° → 359.5° → 0.5° → 15°. The extent is that
+  // 30° arc, not 0.5° .. 359.5°.
+  const CliRun r = helixscan("inspect --json " + write_file("inspect_e2wrap.txt",
+                                                            "1000 1 345 10\n1000 2 359.5 10\n"
+                                                            "1000 3 0.5 10\n1000 4 15 10\n"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j.at("e2_deg")[0].get<double>(), 345.0);
+  EXPECT_DOUBLE_EQ(j.at("e2_deg")[1].get<double>(), 15.0);
+  EXPECT_DOUBLE_EQ(j.at("e2_sweep_deg").get<double>(), 30.0);
+  const CliRun text =
+      helixscan("inspect " + write_file("inspect_e2wrap2.txt", "1000 1 345 10\n1000 2 15 10\n"));
+  EXPECT_NE(text.out.find("345.000000 .. 15.000000 deg"), std::string::npos) << text.out;
+}
+
 TEST(Inspect, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(helixscan("inspect").exit_code, 2);
   EXPECT_EQ(helixscan("inspect --no-such-flag x").exit_code, 2);

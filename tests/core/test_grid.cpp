@@ -26,6 +26,12 @@ TEST(Grid, ChannelsAreNamedTypedAndContiguous) {
   g.remove("extra3");
   EXPECT_FALSE(g.has("extra3"));
   EXPECT_EQ(g.channel_names().size(), 21u);
+  EXPECT_STREQ(g.channel_type(channel::kRangeM), "f64");
+  EXPECT_STREQ(g.channel_type("extra4"), "f32");
+  EXPECT_STREQ(g.channel_type(channel::kValid), "u8");
+  g.add<std::int32_t>(channel::kSegment, -1);
+  EXPECT_STREQ(g.channel_type(channel::kSegment), "i32");
+  EXPECT_THROW(g.channel_type("extra3"), Error);
 }
 
 TEST(Grid, HelixNeighboursRunAcrossTheTourSeam) {

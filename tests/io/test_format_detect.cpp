@@ -35,6 +35,21 @@ TEST(FormatDetect, PlyByItsFirstLine) {
   EXPECT_EQ(detect("ply"), FileFormat::unknown);
 }
 
+TEST(FormatDetect, RealSensorScansBeforeTheThesisText) {
+  // An ASCII PCD of four fields and a 3DTK scan with reflectances are header lines followed by
+  // rows of four numbers, as the thesis text is: their own signatures are looked at first.
+  EXPECT_EQ(detect("VERSION .7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nWIDTH 1\n"
+                   "HEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3 40\n"),
+            FileFormat::organized);
+  EXPECT_EQ(detect("2 x 1\n1.5 2.5 3.5 0.7\n4.5 5.5 6.5 0.8\n"), FileFormat::organized);
+  EXPECT_EQ(detect("# header\n7;8;-45;1;1;1000;500\n"), FileFormat::organized);  // SICK CSV
+  EXPECT_EQ(detect(std::string("\xd4\xc3\xb2\xa1\x02\x00\x04\x00", 8)), FileFormat::organized);
+  EXPECT_STREQ(to_string(FileFormat::organized), "organized");
+  // The thesis text itself is not affected.
+  EXPECT_EQ(detect("range RawE1 E2 amplitude\n262.107 1 0.000511848 24\n"),
+            FileFormat::thesis_text);
+}
+
 TEST(FormatDetect, ThesisTextWithHeaderLinesBlankLinesAndCrlf) {
   EXPECT_EQ(detect("1981\t2677\t9.7763\t84\n1988\t2678\t9.7765\t82\n"), FileFormat::thesis_text);
   EXPECT_EQ(detect("range RawE1 E2 amplitude\r\n\r\n  262.107 1 0.000511848 24 33.5  \r\n"),
