@@ -161,7 +161,7 @@ nlohmann::json text_summary(const io::ThesisText& t, const std::string& path) {
     a_max = std::max<int>(a_max, s.amplitude);
   }
   JumpCounter counter(static_cast<std::uint32_t>(default_rig_profile().azimuth_counts_per_rev), 20);
-  for (const Sample& s : t.samples) counter.add(s);
+  counter.add(t.samples);
   const JumpReport& jumps = counter.report();
   j["range_mm"] = {r_min * 1000.0, r_max * 1000.0};
   const double sweep_deg = e2_max - e2_min;

@@ -142,7 +142,7 @@ int simulate(SimulateOptions& o) {
     received += block.samples.size();
     dropped += block.lost_before;
     gaps += block.lost_before > 0;
-    for (const Sample& s : block.samples) jumps.add(s);
+    jumps.add(block.samples);
     out.append(block);
     if (truth) {
       // The truth file lists the written samples, in the order the output holds them.

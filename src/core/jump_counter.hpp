@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/sample.hpp"
@@ -35,14 +36,42 @@ class JumpCounter {
   explicit JumpCounter(std::uint32_t counts_per_rev, std::size_t max_positions = 0)
       : n_(counts_per_rev), max_positions_(max_positions) {}
 
-  /// The next sample in stream order. A sample whose position is not known — the library flags
+  /// The next samples in stream order. A sample whose position is not known — the library flags
   /// kEncoderUnknown before the index pulse — or whose RawE1 is outside 1..N is not checked (the
   /// preprocessing leaves it unplaced), but it still takes its stream index.
-  void add(const Sample& s) {
-    if (s.raw_e1 >= 1 && s.raw_e1 <= n_ && (s.status & sample_status::kEncoderUnknown) == 0)
-      check(s.raw_e1);
-    ++offered_;
+  void add(std::span<const Sample> samples) {
+    // The state lives in locals over the block, where the compiler can keep it in registers
+    // (this pass is a tenth of the preprocessing).
+    const std::uint32_t n = n_;
+    std::uint64_t index = offered_, checked = checked_, tours = report_.tours,
+                  jumps = report_.jumps;
+    std::uint32_t last = last_, largest = report_.max_jump_counts;
+    for (const Sample& s : samples) {
+      const std::uint32_t count = s.raw_e1;
+      if (count >= 1 && count <= n && (s.status & sample_status::kEncoderUnknown) == 0) {
+        if (checked++ == 0) {
+          tours = 1;
+        } else {
+          if (count < last) ++tours;  // 3.3.1: a new tour starts where RawE1 wraps
+          const std::uint32_t step = forward_step_counts(last, count, n);
+          if (step > 1) {  // Eq. 3.20 violated
+            ++jumps;
+            largest = std::max(largest, step);
+            if (report_.positions.size() < max_positions_) report_.positions.push_back(index);
+          }
+        }
+        last = count;
+      }
+      ++index;
+    }
+    offered_ = index;
+    checked_ = checked;
+    last_ = last;
+    report_.tours = tours;
+    report_.jumps = jumps;
+    report_.max_jump_counts = largest;
   }
+  void add(const Sample& s) { add(std::span<const Sample>(&s, 1)); }
 
   /// Samples offered to add(), checked or not.
   std::uint64_t samples() const { return offered_; }
@@ -56,21 +85,6 @@ class JumpCounter {
   const JumpReport& report() const { return report_; }
 
  private:
-  void check(std::uint32_t raw_e1) {
-    if (checked_++ == 0) {
-      report_.tours = 1;
-    } else {
-      if (raw_e1 < last_) ++report_.tours;  // 3.3.1: a new tour starts where RawE1 wraps
-      const std::uint32_t step = forward_step_counts(last_, raw_e1, n_);
-      if (step > 1) {  // Eq. 3.20 violated
-        ++report_.jumps;
-        report_.max_jump_counts = std::max(report_.max_jump_counts, step);
-        if (report_.positions.size() < max_positions_) report_.positions.push_back(offered_);
-      }
-    }
-    last_ = raw_e1;
-  }
-
   std::uint32_t n_;
   std::size_t max_positions_;
   std::uint32_t last_ = 0;

@@ -44,7 +44,7 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
   result.input_samples = samples.size();
   // Pass 1 (Eq. 3.20): jumps and the number of tours, which sizes the grid.
   JumpCounter jumps(counts, static_cast<std::size_t>(options.max_reported_jumps));
-  for (const Sample& s : samples) jumps.add(s);
+  jumps.add(samples);
   result.jumps = jumps.report();
 
   Grid grid(result.jumps.tours, counts, /*helix=*/true);

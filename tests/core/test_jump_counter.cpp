@@ -113,8 +113,8 @@ TEST(JumpCounter, StreamingInBlocksGivesTheSameAsOnePass) {
   }
   const JumpReport whole = check(s, 100);
   JumpCounter blocks(6152, 100);
-  for (std::size_t b = 0; b < s.size(); b += 1000)
-    for (std::size_t i = b; i < std::min(s.size(), b + 1000); ++i) blocks.add(s[i]);
+  for (std::size_t b = 0; b < s.size(); b += 1000)  // as the device delivers them
+    blocks.add(std::span<const Sample>(s).subspan(b, std::min<std::size_t>(1000, s.size() - b)));
   EXPECT_GT(whole.jumps, 1000u);
   EXPECT_EQ(blocks.jumps(), whole.jumps);
   EXPECT_EQ(blocks.tours(), whole.tours);
