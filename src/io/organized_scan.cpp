@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <span>
 #include <vector>
 
@@ -64,36 +65,23 @@ bool looks_like_uos3d(std::string_view head) {
 
 }  // namespace
 
+// Indexed by OrganizedFormat, in its order.
+constexpr struct {
+  const char* name;
+  const char* description;
+} kFormatNames[] = {{"uos3d", "3DTK scan (.3d)"},
+                    {"ouster_pcap", "Ouster libpcap capture"},
+                    {"pcd", "PCD point cloud"},
+                    {"sick_csv", "SICK scan CSV"},
+                    {"unknown", "unknown"}};
+static_assert(std::size(kFormatNames) == static_cast<std::size_t>(OrganizedFormat::unknown) + 1);
+
 const char* to_string(OrganizedFormat format) {
-  switch (format) {
-    case OrganizedFormat::uos3d:
-      return "uos3d";
-    case OrganizedFormat::ouster_pcap:
-      return "ouster_pcap";
-    case OrganizedFormat::pcd:
-      return "pcd";
-    case OrganizedFormat::sick_csv:
-      return "sick_csv";
-    case OrganizedFormat::unknown:
-      break;
-  }
-  return "unknown";
+  return kFormatNames[static_cast<std::size_t>(format)].name;
 }
 
 const char* describe(OrganizedFormat format) {
-  switch (format) {
-    case OrganizedFormat::uos3d:
-      return "3DTK scan (.3d)";
-    case OrganizedFormat::ouster_pcap:
-      return "Ouster libpcap capture";
-    case OrganizedFormat::pcd:
-      return "PCD point cloud";
-    case OrganizedFormat::sick_csv:
-      return "SICK scan CSV";
-    case OrganizedFormat::unknown:
-      break;
-  }
-  return "unknown";
+  return kFormatNames[static_cast<std::size_t>(format)].description;
 }
 
 OrganizedFormat detect_organized_format(const std::string& path) {
