@@ -9,6 +9,8 @@
 
 namespace helix::cli {
 
+std::string help_number(double v) { return fmt::format("{:.6g}", v); }
+
 int run_verb(const std::string& verb, const std::function<int()>& body) {
   try {
     return body();
@@ -24,6 +26,8 @@ int run_verb(const std::string& verb, const std::function<int()>& body) {
   }
 }
 
-void print_json(const nlohmann::json& j) { fmt::print("{}\n", j.dump(2)); }
+void print_json(const nlohmann::json& j) {
+  fmt::print("{}\n", j.dump(2));
+}
 
 }  // namespace helix::cli
