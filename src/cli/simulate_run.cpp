@@ -15,8 +15,8 @@
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
+#include "core/jump_counter.hpp"
 #include "core/rig_profile.hpp"
-#include "device/hsif/jump_counter.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/scene/truth.hpp"
 #include "device/sim/sim_device.hpp"
@@ -120,7 +120,7 @@ nlohmann::json run_simulation(SimulateRequest o) {
 
   const auto t0 = std::chrono::steady_clock::now();
   dev.start();
-  hsif::JumpCounter jumps(static_cast<std::uint32_t>(rig.azimuth_counts_per_rev));
+  JumpCounter jumps(static_cast<std::uint32_t>(rig.azimuth_counts_per_rev));
   std::uint64_t received = 0, dropped = 0, gaps = 0;
   ProgressBar bar("simulate", dev.total_samples());
   SampleBlock block;
@@ -128,7 +128,7 @@ nlohmann::json run_simulation(SimulateRequest o) {
     received += block.samples.size();
     dropped += block.lost_before;
     gaps += block.lost_before > 0;
-    for (const Sample& s : block.samples) jumps.add(s.raw_e1);
+    jumps.add(block.samples);
     out.append(block);
     if (truth) {
       // The truth file lists the written samples, in the order the output holds them.

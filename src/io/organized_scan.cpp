@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <span>
 #include <vector>
 
@@ -64,24 +65,31 @@ bool looks_like_uos3d(std::string_view head) {
 
 }  // namespace
 
+// Indexed by OrganizedFormat, in its order.
+constexpr struct {
+  const char* name;
+  const char* description;
+} kFormatNames[] = {{"uos3d", "3DTK scan (.3d)"},
+                    {"ouster_pcap", "Ouster libpcap capture"},
+                    {"pcd", "PCD point cloud"},
+                    {"sick_csv", "SICK scan CSV"},
+                    {"unknown", "unknown"}};
+static_assert(std::size(kFormatNames) == static_cast<std::size_t>(OrganizedFormat::unknown) + 1);
+
 const char* to_string(OrganizedFormat format) {
-  switch (format) {
-    case OrganizedFormat::uos3d:
-      return "uos3d";
-    case OrganizedFormat::ouster_pcap:
-      return "ouster_pcap";
-    case OrganizedFormat::pcd:
-      return "pcd";
-    case OrganizedFormat::sick_csv:
-      return "sick_csv";
-    case OrganizedFormat::unknown:
-      break;
-  }
-  return "unknown";
+  return kFormatNames[static_cast<std::size_t>(format)].name;
+}
+
+const char* describe(OrganizedFormat format) {
+  return kFormatNames[static_cast<std::size_t>(format)].description;
 }
 
 OrganizedFormat detect_organized_format(const std::string& path) {
-  const std::string head = read_head(path);
+  return detect_organized_format_bytes(read_head(path));
+}
+
+OrganizedFormat detect_organized_format_bytes(std::string_view head) {
+  if (head.size() > kHeadBytes) head = head.substr(0, kHeadBytes);
   const auto* bytes = reinterpret_cast<const unsigned char*>(head.data());
   if (looks_like_pcap(std::span<const unsigned char>(bytes, head.size())))
     return OrganizedFormat::ouster_pcap;
