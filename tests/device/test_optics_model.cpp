@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/rig_profile.hpp"
 #include "device/sim/scene/optics.hpp"
@@ -112,6 +113,44 @@ TEST(OpticsModel, RangeNoiseGrowsAsAmplitudeFalls) {
     last_sd = s.sd_m;
     last_amp = static_cast<int>(s.amplitude);
   }
+}
+
+// The range noise is normal (the ziggurat generator): its spread about the noise-free range
+// has the normal law's mean, central fractions and a tail beyond the ziggurat's base layer.
+TEST(OpticsModel, RangeNoiseIsNormal) {
+  const Scene scene = test::scene_from_text(plane_scene(4.0, 0, kCardboard));
+  OpticsOptions quiet;
+  quiet.range_noise = false;
+  const double r0 = fire(Optics(scene, kRig, quiet)).range_m;
+  const Optics optics(scene, kRig);
+  constexpr int kN = 100000;
+  std::vector<double> e(kN);
+  std::mt19937_64 rng(7);
+  double s = 0, s2 = 0;
+  for (double& x : e) {
+    x = optics
+            .measure(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
+                     kRig.temperature_set_point_c, rng)
+            .range_m -
+        r0;
+    s += x;
+    s2 += x * x;
+  }
+  const double sd = std::sqrt(s2 / kN);
+  EXPECT_NEAR(s / kN / sd, 0.0, 0.015);  // mean: 4.7 standard errors
+  int in1 = 0, in2 = 0, out3 = 0, out35 = 0;
+  for (const double x : e) {
+    const double z = std::abs(x / sd);
+    in1 += z < 1;
+    in2 += z < 2;
+    out3 += z > 3;
+    out35 += z > 3.5;
+  }
+  EXPECT_NEAR(in1 / double(kN), 0.6827, 0.007);
+  EXPECT_NEAR(in2 / double(kN), 0.9545, 0.003);
+  EXPECT_NEAR(out3 / double(kN), 0.0027, 0.0008);
+  EXPECT_GT(out35, 20);  // P(|z| > 3.5) = 4.7e-4: ≈ 47 expected
+  EXPECT_LT(out35, 90);
 }
 
 TEST(OpticsModel, CalibratedAgainstTheThesisNumbers) {

@@ -34,6 +34,43 @@ Phases draw_phases(std::int64_t seed) {
   const double a = u(g), b = u(g), c = u(g);
   return {360.0 * a, 2.0 * kPi * b, 2.0 * kPi * c};
 }
+
+// sin and cos of angles that advance almost linearly (a chunk's beam azimuths or elevations):
+// from an anchor's exact sincos by the angle-sum formulas, with sin δ and cos δ of the small
+// step δ from the anchor as Taylor polynomials (|δ| ≤ kMaxStep: the first omitted terms are
+// below 1e-20, so this agrees with std::sin/cos to a few ulp). A step beyond kMaxStep takes
+// that angle as the new anchor. The anchor is the chunk's first sample, so the values are a
+// pure function of the chunk, whatever the thread count.
+class SinCosFrom {
+ public:
+  static constexpr double kMaxStep = 0.1;
+  explicit SinCosFrom(double anchor) { reset(anchor); }
+  void at(double angle, double& s, double& c) {
+    const double d = angle - anchor_;
+    if (!(std::abs(d) <= kMaxStep)) {
+      reset(angle);
+      s = s0_;
+      c = c0_;
+      return;
+    }
+    const double z = d * d;
+    const double cd =
+        1.0 - z * (1.0 / 2 - z * (1.0 / 24 - z * (1.0 / 720 - z * (1.0 / 40320 - z / 3628800))));
+    const double sd =
+        d * (1.0 - z * (1.0 / 6 -
+                        z * (1.0 / 120 - z * (1.0 / 5040 - z * (1.0 / 362880 - z / 39916800)))));
+    s = s0_ * cd + c0_ * sd;
+    c = c0_ * cd - s0_ * sd;
+  }
+
+ private:
+  void reset(double anchor) {
+    anchor_ = anchor;
+    s0_ = std::sin(anchor);
+    c0_ = std::cos(anchor);
+  }
+  double anchor_ = 0, s0_ = 0, c0_ = 1;
+};
 }  // namespace
 
 struct SimRig::Workers {
@@ -128,18 +165,25 @@ void SimRig::compute_chunk(std::size_t first, std::size_t count) {
   // Once at its set point the sensor stays there (2.4.2): no exponential per sample.
   const double warm_from_s = warmup_.time_to_set_point_s() + 1.0;
   const double warm_c = warmup_.temperature_c(warm_from_s);
+  const auto q1_of = [this](double head_deg) {
+    return (head_deg + rig_.azimuth_offset_deg) * kDegToRad;
+  };
+  const auto q2_of = [this](double mirror_deg) {
+    return (rig_.elevation_per_mirror_deg * mirror_deg + rig_.elevation_offset_deg) * kDegToRad;
+  };
+  SinCosFrom sc1(q1_of(head[0])), sc2(q2_of(mirror[0]));
   for (std::size_t i = first; i < first + count; ++i) {
     const double t = static_cast<double>(ahead_first_ + i) * interval_s_;
     const double head_deg = head[i - first];
     const double mirror_deg = mirror[i - first];
     // True continuous beam angles; the encoders below report them quantised.
-    const double q1 = (head_deg + rig_.azimuth_offset_deg) * kDegToRad;
-    const double q2 =
-        (rig_.elevation_per_mirror_deg * mirror_deg + rig_.elevation_offset_deg) * kDegToRad;
-    const double c2 = std::cos(q2);
+    const double q1 = q1_of(head_deg), q2 = q2_of(mirror_deg);
+    double s1, c1, s2, c2;
+    sc1.at(q1, s1, c1);
+    sc2.at(q2, s2, c2);
     Beam& beam = beams_[i];
     beam.origin_m = Eigen::Vector3d::Zero();
-    beam.direction = Eigen::Vector3d(c2 * std::cos(q1), std::sin(q2), c2 * std::sin(q1));
+    beam.direction = Eigen::Vector3d(c2 * c1, s2, c2 * s1);
     beam.temperature_c = options_.powered_s + t >= warm_from_s ? warm_c : temperature_c(t);
     HsifReading& r = ahead_[i];
     r.temperature_c = beam.temperature_c;

@@ -14,32 +14,83 @@ constexpr double kPi = std::numbers::pi;
 
 namespace optics_detail {
 
+// The ziggurat of Marsaglia & Tsang (2000, "The ziggurat method for generating random
+// variables"), 128 layers: a standard normal from one 64-bit draw in ≈ 99 % of calls (a table
+// lookup, a compare and a multiply), instead of the polar method's logarithm, square root and
+// division per pair. The tables are built once from std::exp/log.
+struct Ziggurat {
+  static constexpr int kLayers = 128;
+  static constexpr double kR = 3.442619855899;       // start of the tail
+  static constexpr double kV = 9.91256303526217e-3;  // area of each layer
+  static constexpr double kM = 2147483648.0;         // 2^31: the signed 32-bit draw's scale
+  std::array<std::uint32_t, kLayers> k{};
+  std::array<double, kLayers> w{}, f{};
+  Ziggurat() {
+    double dn = kR, tn = kR;
+    const double q = kV / std::exp(-0.5 * dn * dn);
+    k[0] = static_cast<std::uint32_t>((dn / q) * kM);
+    k[1] = 0;
+    w[0] = q / kM;
+    w[kLayers - 1] = dn / kM;
+    f[0] = 1.0;
+    f[kLayers - 1] = std::exp(-0.5 * dn * dn);
+    for (int i = kLayers - 2; i >= 1; --i) {
+      const auto u = static_cast<std::size_t>(i);
+      dn = std::sqrt(-2.0 * std::log(kV / dn + std::exp(-0.5 * dn * dn)));
+      k[u + 1] = static_cast<std::uint32_t>((dn / tn) * kM);
+      tn = dn;
+      f[u] = std::exp(-0.5 * dn * dn);
+      w[u] = dn / kM;
+    }
+  }
+  static const Ziggurat& get() {
+    static const Ziggurat z;
+    return z;
+  }
+};
+
 // SplitMix64 seeded from one draw of the engine's generator: the engine advances by exactly one
 // value per beam whatever the beam hits, and the numbers are the same on every platform (unlike
 // std::normal_distribution).
 class LocalStream {
  public:
-  explicit LocalStream(std::uint64_t seed) : state_(seed) {}
+  LocalStream(std::uint64_t seed, const Ziggurat& z) : state_(seed), z_(&z) {}
   std::uint64_t next() {
     std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
   }
-  /// Two standard normals (Marsaglia's polar method: no trigonometry).
-  std::array<double, 2> gaussian_pair() {
+  /// Uniform in (0, 1).
+  double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+  /// A standard normal (the ziggurat; the layer from the low 7 bits, the signed abscissa from
+  /// the high 32, so the two never share bits).
+  double gaussian() {
+    const Ziggurat& t = *z_;
     for (;;) {
-      const double a = 2.0 * static_cast<double>(next() >> 11) * 0x1.0p-53 - 1.0;
-      const double b = 2.0 * static_cast<double>(next() >> 11) * 0x1.0p-53 - 1.0;
-      const double q = a * a + b * b;
-      if (q >= 1.0 || q == 0.0) continue;
-      const double f = std::sqrt(-2.0 * std::log(q) / q);
-      return {a * f, b * f};
+      const std::uint64_t u = next();
+      const auto i = static_cast<std::size_t>(u & (Ziggurat::kLayers - 1));
+      const auto h = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
+      const double x = static_cast<double>(h) * t.w[i];
+      const std::uint32_t mag =
+          h < 0 ? 0u - static_cast<std::uint32_t>(h) : static_cast<std::uint32_t>(h);
+      if (mag < t.k[i]) return x;  // inside the layer's rectangle
+      if (i == 0) {                // the tail beyond kR (Marsaglia's method)
+        double tx, ty;
+        do {
+          tx = -std::log(uniform()) / Ziggurat::kR;
+          ty = -std::log(uniform());
+        } while (ty + ty < tx * tx);
+        return h > 0 ? Ziggurat::kR + tx : -Ziggurat::kR - tx;
+      }
+      // The wedge between the rectangle and the curve.
+      if (t.f[i] + uniform() * (t.f[i - 1] - t.f[i]) < std::exp(-0.5 * x * x)) return x;
     }
   }
 
  private:
   std::uint64_t state_;
+  const Ziggurat* z_;
 };
 
 // What the footprint's sub-rays bring back, summed chunk by chunk.
@@ -75,7 +126,8 @@ Optics::Optics(Scene scene, const RigProfile& rig, OpticsOptions options)
     : raycaster_(std::move(scene)),
       options_(options),
       max_range_m_(rig.sensor_max_range_m),
-      set_point_c_(rig.temperature_set_point_c) {
+      set_point_c_(rig.temperature_set_point_c),
+      zig_(&optics_detail::Ziggurat::get()) {
   OpticsOptions::params().validate(options_, ErrorKind::usage);
   cos_max_incidence_ = std::cos(options_.max_incidence_deg * kPi / 180.0);
   near_field2_ = options_.near_field_m * options_.near_field_m;
@@ -138,8 +190,8 @@ double Optics::effective_reflectivity(const Material& m, double cos_incidence) {
 
 // One beam's state between tracing its footprint and finishing its return.
 struct Optics::BeamWork {
-  LocalStream stream{0};
-  std::array<double, 2> noise{}, noise2{};
+  LocalStream stream{0, optics_detail::Ziggurat::get()};
+  double range_noise = 0, amplitude_noise = 0, ambient_noise = 0;  // standard normals
   BeamReturn out;
   Footprint fp;
 };
@@ -196,9 +248,10 @@ void Optics::measure_beams(std::span<const Beam> beams, std::span<BeamReturn> ou
 }
 
 void Optics::start_beam(const Beam& beam, BeamWork& w, Ray* rays) const {
-  w.stream = LocalStream(beam.noise_key);
-  w.noise = w.stream.gaussian_pair();
-  w.noise2 = w.stream.gaussian_pair();
+  w.stream = LocalStream(beam.noise_key, *zig_);
+  w.range_noise = w.stream.gaussian();
+  w.amplitude_noise = w.stream.gaussian();
+  w.ambient_noise = w.stream.gaussian();
   w.out = BeamReturn{};
   w.fp = Footprint{};
   // Beam cross-section basis.
@@ -241,9 +294,9 @@ void Optics::mirror_ray(const Ray& ray, const RayHit& h, BeamWork& w, Ray& bounc
   const Eigen::Vector3d ref2 =
       std::abs(mirror.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d t1 = mirror.cross(ref2).normalized(), t2 = mirror.cross(t1);
-  const auto g = w.stream.gaussian_pair();
+  const double g0 = w.stream.gaussian(), g1 = w.stream.gaussian();
   const double sigma = shades_[static_cast<std::size_t>(h.surface_id)].sigma_rad;
-  bounce = {p, (mirror + sigma * (g[0] * t1 + g[1] * t2)).normalized()};
+  bounce = {p, (mirror + sigma * (g0 * t1 + g1 * t2)).normalized()};
 }
 
 void Optics::shade_bounce(const RayHit& h1, const Ray& bounce, const RayHit& h2, double weight,
@@ -270,7 +323,7 @@ BeamReturn Optics::finish_beam(BeamWork& w, double temperature_c) const {
   const double ambient_rho =
       out.surface_id >= 0 ? surfaces[static_cast<std::size_t>(out.surface_id)].material.reflectivity
                           : 0;
-  const double ambient = o.ambient_level * ambient_rho + (o.range_noise ? w.noise2[0] : 0.0);
+  const double ambient = o.ambient_level * ambient_rho + (o.range_noise ? w.ambient_noise : 0.0);
   out.ambient = static_cast<std::uint8_t>(std::clamp(std::lround(ambient), 0L, 255L));
   if (!(amp > 0)) {  // below the detector's floor: no range at all
     out.weak = true;
@@ -283,8 +336,8 @@ BeamReturn Optics::finish_beam(BeamWork& w, double temperature_c) const {
       o.calibration_residual * o.range_walk_m * (0.5 - std::clamp(amp / 255.0, 0.0, 1.0));
   const double drift = o.warmup_drift_m_per_c * std::max(0.0, set_point_c_ - temperature_c);
   double range = fp.weighted / fp.power + walk + drift;
-  if (o.range_noise) range += noise_sigma_m(amp) * w.noise[0];
-  const double amp_read = amp + (o.range_noise ? o.amplitude_noise * w.noise[1] : 0.0);
+  if (o.range_noise) range += noise_sigma_m(amp) * w.range_noise;
+  const double amp_read = amp + (o.range_noise ? o.amplitude_noise * w.amplitude_noise : 0.0);
   out.amplitude = static_cast<std::uint8_t>(std::clamp(std::lround(amp_read), 0L, 255L));
   out.weak = amp < o.weak_amplitude;
   out.range_m = std::max(range, 0.0);

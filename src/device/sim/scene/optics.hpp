@@ -14,6 +14,10 @@
 
 namespace helix::sim {
 
+namespace optics_detail {
+struct Ziggurat;
+}
+
 struct OpticsOptions {
   // Amplitude ≈ logarithmic in received power P = ρ_eff · 1 m² / (r² + near_field²).
   double amplitude_ref = 88.0;         ///< amplitude of P = 1 (ρ = 1, normal incidence, 1 m)
@@ -54,7 +58,7 @@ class Optics final : public BeamSensor {
   Optics(Scene scene, const RigProfile& rig, OpticsOptions options = {});
 
   /// Every random number of a beam (range, amplitude and ambient noise, the glossy lobe's
-  /// scatter) comes from a SplitMix64 stream seeded with its noise key.
+  /// scatter) comes from a SplitMix64 stream seeded with its noise key (normals by the ziggurat).
   BeamReturn measure_beam(const Beam& beam) const override;
   /// Consecutive beams' footprints travel through Embree together (Raycaster::packet_size()).
   void measure_beams(std::span<const Beam> beams, std::span<BeamReturn> out) const override;
@@ -102,6 +106,7 @@ class Optics final : public BeamSensor {
   OpticsOptions options_;
   double max_range_m_;
   double set_point_c_;
+  const optics_detail::Ziggurat* zig_;  ///< the normal generator's tables (shared, built once)
   double cos_max_incidence_;
   double near_field2_ = 0;
   std::vector<Shade> shades_;  ///< by surface id
