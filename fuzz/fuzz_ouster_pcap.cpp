@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/ouster_reader.hpp"
+#include "organized_grid_checks.hpp"
 
 namespace {
 
@@ -45,13 +46,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const helix::Grid& g = frame.grid;
   if (g.rows() != kBeams || g.cols() != kColumns || frame.columns > frame.packets * kPerPacket)
     __builtin_trap();
-  const auto r = g.get<double>(helix::channel::kRangeM), x = g.get<double>(helix::channel::kXM);
-  const auto a = g.get<float>(helix::channel::kAmplitude);
+  helix::fuzz::trap_unless_sane_organized_grid(g);
+  const auto r = g.get<double>(helix::channel::kRangeM);
   const auto valid = g.get<std::uint8_t>(helix::channel::kValid);
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    if (valid[k] && !(r[k] > 0.0 && r[k] < 1048.576 && std::isfinite(x[k]))) __builtin_trap();
-    if (!valid[k] && r[k] != 0.0) __builtin_trap();
-    if (!(a[k] >= 0.0f && a[k] <= 255.0f)) __builtin_trap();
-  }
+  for (std::size_t k = 0; k < g.size(); ++k)
+    if (valid[k] && !(r[k] > 0.0 && r[k] < 1048.576)) __builtin_trap();  // 20-bit mm range
   return 0;
 }

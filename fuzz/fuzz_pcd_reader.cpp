@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "io/pcd_reader.hpp"
+#include "organized_grid_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
@@ -30,21 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (e.kind() != helix::ErrorKind::input) __builtin_trap();  // no x, y or z
     return 0;
   }
-  if (grid.size() != h.points || grid.is_helix()) __builtin_trap();
-  const auto x = grid.get<double>(helix::channel::kXM), y = grid.get<double>(helix::channel::kYM),
-             z = grid.get<double>(helix::channel::kZM),
-             r = grid.get<double>(helix::channel::kRangeM);
-  const auto valid = grid.get<std::uint8_t>(helix::channel::kValid);
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    if (!valid[k]) {
-      if (r[k] != 0.0) __builtin_trap();
-      continue;
-    }
-    if (!std::isfinite(x[k]) || !std::isfinite(y[k]) || !std::isfinite(z[k])) __builtin_trap();
-    if (!(r[k] >= 0.0)) __builtin_trap();
-  }
-  if (const auto a = grid.find<float>(helix::channel::kAmplitude); !a.empty())
-    for (const float v : a)
-      if (!(v >= 0.0f && v <= 255.0f)) __builtin_trap();
+  if (grid.size() != h.points) __builtin_trap();
+  helix::fuzz::trap_unless_sane_organized_grid(grid);
   return 0;
 }

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/uos3d_reader.hpp"
+#include "organized_grid_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
@@ -22,17 +23,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (e.kind() != helix::ErrorKind::input) __builtin_trap();
     return 0;
   }
-  if (grid.rows() == 0 || grid.cols() == 0 || grid.is_helix()) __builtin_trap();
+  if (grid.rows() == 0 || grid.cols() == 0) __builtin_trap();
+  helix::fuzz::trap_unless_sane_organized_grid(grid);
   const helix::io::Uos3dOptions defaults;
   const auto x = grid.get<double>(helix::channel::kXM), y = grid.get<double>(helix::channel::kYM),
              z = grid.get<double>(helix::channel::kZM),
              r = grid.get<double>(helix::channel::kRangeM);
   const auto valid = grid.get<std::uint8_t>(helix::channel::kValid);
   for (std::size_t k = 0; k < grid.size(); ++k) {
-    if (!valid[k]) {
-      if (r[k] != 0.0) __builtin_trap();
-      continue;
-    }
+    if (!valid[k]) continue;
     if (!(r[k] > 0.0) || !(r[k] < defaults.no_return_cm * 0.01)) __builtin_trap();
     const double norm = std::sqrt(x[k] * x[k] + y[k] * y[k] + z[k] * z[k]);
     if (!(std::abs(norm - r[k]) <= 1e-9 * r[k] + 1e-12)) __builtin_trap();
