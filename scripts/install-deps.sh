@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libnanoflann-dev libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   zlib1g-dev liblzf-dev
+  libcpp-httplib-dev
 )
 
 missing=()

@@ -10,7 +10,8 @@ helix_library(cli
     verb_process.cpp
     verb_inspect.cpp
     verb_convert.cpp
-  PUBLIC_DEPS helix_core helix_io helix_acquire helix_process helix_scene helix_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+    verb_serve.cpp
+  PUBLIC_DEPS helix_web helix_core helix_io helix_acquire helix_process helix_scene helix_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
 )
 
 add_executable(helixscan main.cpp)
