@@ -2,5 +2,9 @@
 helix_library(acquire
   SOURCES
     device_spec.cpp
+    block_queue.cpp
+    engine.cpp
+    live_stats.cpp
+    live_preview.cpp
   PUBLIC_DEPS helix_device helix_sim helix_scene helix_io helix_core Threads::Threads
 )

@@ -17,5 +17,6 @@ void add_simulate_verb(CLI::App& app, VerbResult& result);
 void add_process_verb(CLI::App& app, VerbResult& result);
 void add_inspect_verb(CLI::App& app, VerbResult& result);
 void add_convert_verb(CLI::App& app, VerbResult& result);
+void add_acquire_verb(CLI::App& app, VerbResult& result);
 
 }  // namespace helix::cli

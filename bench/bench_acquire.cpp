@@ -1,0 +1,144 @@
+/// Sustained recording throughput of the acquisition engine, as fast as possible with zero loss
+/// (issue 5: ≥ 5 M samples/s and ≥ 80 % of plain write()). A synthetic device hands out pre-made
+/// blocks, so the figure measures the engine (device thread → bounded buffer → consumer → .hxs
+/// writer), not the simulator. In the same iteration the same number of bytes goes to the same
+/// file with plain write(2) of 1 MB (the writer's own write size); the counters are both rates
+/// and their ratio.
+
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <vector>
+
+#include "acquire/engine.hpp"
+#include "core/rig_profile.hpp"
+
+namespace {
+
+using namespace helix;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint64_t kSamples = 4'000'000;  // 80 s of the sensor's 50 000 samples/s
+
+/// Hands out copies of one pre-made block until `total` samples are out.
+class BlockDevice final : public Device {
+ public:
+  BlockDevice(std::uint64_t total, std::size_t block) : total_(total), block_(block) {
+    for (std::size_t i = 0; i < block; ++i) {
+      Sample s;
+      s.range_m = 1.0 + 0.001 * static_cast<double>(i);
+      s.e2_deg = 0.01 * static_cast<double>(i);
+      s.raw_e1 = static_cast<std::uint32_t>(1 + i % 6152);
+      s.amplitude = static_cast<std::uint8_t>(i);
+      s.temperature_c = 33.5f;
+      block_.samples.push_back(s);
+    }
+  }
+  std::string name() const override { return "bench:blocks"; }
+  const RigProfile& rig() const override { return rig_; }
+  void open() override { open_ = true; }
+  void configure(const AcquisitionParams& p) override { validate(p, rig_); }
+  void start() override {}
+  void stop() override { done_ = total_; }
+  bool read(SampleBlock& out, std::chrono::milliseconds) override {
+    if (done_ >= total_) return false;
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(block_.samples.size(), total_ - done_));
+    out.first_index = done_;
+    out.lost_before = 0;
+    out.samples.assign(block_.samples.begin(),
+                       block_.samples.begin() + static_cast<std::ptrdiff_t>(n));
+    done_ += n;
+    return true;
+  }
+  DeviceStatus status() const override {
+    DeviceStatus s;
+    s.open = open_;
+    s.finished = done_ >= total_;
+    return s;
+  }
+  double read_temperature_c() override { return 33.5; }
+  void close() override { open_ = false; }
+
+ private:
+  std::uint64_t total_;
+  SampleBlock block_;
+  RigProfile rig_ = default_rig_profile();
+  std::uint64_t done_ = 0;
+  bool open_ = false;
+};
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/// Plain write(2) of `bytes` in 1 MB pieces to `path`, truncated first; seconds taken.
+double plain_write_s(const std::string& path, std::uint64_t bytes) {
+  static const std::vector<unsigned char> piece(1u << 20, 0x5a);
+  const auto t0 = Clock::now();
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return -1;
+  for (std::uint64_t done = 0; done < bytes;) {
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(piece.size(), bytes - done));
+    const ::ssize_t w = ::write(fd, piece.data(), n);
+    if (w <= 0) {
+      ::close(fd);
+      return -1;
+    }
+    done += static_cast<std::uint64_t>(w);
+  }
+  ::close(fd);
+  return seconds(t0, Clock::now());
+}
+
+/// Arg 0: buffer size, arg 1: callback threshold (samples).
+void BM_AcquireVsWrite(benchmark::State& state) {
+  const std::string path = (std::filesystem::temp_directory_path() / "bench_acquire.hxs").string();
+  AcquisitionParams p;
+  p.sample_rate_hz = 50000;
+  p.buffer_size_samples = state.range(0);
+  p.callback_threshold_samples = state.range(1);
+  p.sampling_time_s = static_cast<double>(kSamples) / 50000.0;
+  acquire::AcquireOptions o;
+  o.output = path;
+  o.wait_for_room = true;   // as fast as possible: zero loss by back-pressure
+  o.sync_on_close = false;  // page cache only, like the baseline
+  double engine_s = 0, write_s = 0;
+  for (auto _ : state) {
+    BlockDevice dev(kSamples, static_cast<std::size_t>(state.range(1)));
+    acquire::Acquisition acq(dev, p, o);
+    const auto t0 = Clock::now();
+    acq.start();
+    const nlohmann::json s = acq.wait();
+    engine_s += seconds(t0, Clock::now());
+    if (s["written"].get<std::uint64_t>() != kSamples || s["dropped"].get<std::uint64_t>() != 0) {
+      state.SkipWithError("samples were lost");
+      return;
+    }
+    const double w = plain_write_s(path, s["bytes"].get<std::uint64_t>());
+    if (w < 0) {
+      state.SkipWithError("plain write failed");
+      return;
+    }
+    write_s += w;
+  }
+  const double n = static_cast<double>(state.iterations()) * static_cast<double>(kSamples);
+  state.counters["engine_Msamples_s"] = n / engine_s / 1e6;
+  state.counters["write_Msamples_s"] = n / write_s / 1e6;
+  state.counters["engine_vs_write"] = write_s / engine_s;
+  state.SetItemsProcessed(static_cast<std::int64_t>(n));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_AcquireVsWrite)
+    ->Args({5000, 1000})  // the library's smallest buffer, the default threshold
+    ->Args({50000, 10000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,48 @@
+#pragma once
+/// The thesis' polar → Cartesian conversion (Eqs. 3.21–3.24) with the rig profile's factors, for
+/// every stage that turns encoder readings into points (the live preview; the preprocessing uses
+/// the same formulas with its own per-column table).
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "core/e2_unwrap.hpp"
+#include "core/rig_profile.hpp"
+
+namespace helix {
+
+/// Beam angles and coordinates of one rig.
+class BeamGeometry {
+ public:
+  explicit BeamGeometry(const RigProfile& rig)
+      : counts_(static_cast<double>(rig.azimuth_counts_per_rev)),
+        q1_offset_deg_(rig.azimuth_offset_deg),
+        q2_factor_(rig.elevation_per_mirror_deg * kDegToRad),
+        q2_offset_rad_(rig.elevation_offset_deg * kDegToRad) {}
+
+  /// Eq. 3.21: Q1 = RawE1 × 360 / counts per rev (+ the rig's azimuth offset), radians.
+  double q1_rad(std::uint32_t raw_e1) const {
+    return (static_cast<double>(raw_e1) * 360.0 / counts_ + q1_offset_deg_) * kDegToRad;
+  }
+  /// SPEC §1: Q2 = factor × E2 + offset, with E2 as the mirror's signed turn from its index (345°
+  /// is −15°), so the elevation is continuous through the index. Radians.
+  double q2_rad(double e2_deg) const { return q2_factor_ * signed_e2_deg(e2_deg) + q2_offset_rad_; }
+
+  /// Eqs. 3.22–3.24: y up, azimuth from x towards z.
+  static void xyz_m(double range_m, double q1_rad, double q2_rad, double& x, double& y, double& z) {
+    const double horizontal = range_m * std::cos(q2_rad);
+    x = horizontal * std::cos(q1_rad);  // Eq. 3.22
+    y = range_m * std::sin(q2_rad);     // Eq. 3.23
+    z = horizontal * std::sin(q1_rad);  // Eq. 3.24
+  }
+
+ private:
+  static constexpr double kDegToRad = std::numbers::pi / 180.0;
+  double counts_;
+  double q1_offset_deg_;
+  double q2_factor_;
+  double q2_offset_rad_;
+};
+
+}  // namespace helix
