@@ -2,5 +2,8 @@
 helix_library(acquire
   SOURCES
     device_spec.cpp
-  PUBLIC_DEPS helix_device helix_sim helix_scene helix_io helix_core Threads::Threads
+    planner.cpp
+    measure.cpp
+  PUBLIC_DEPS helix_device helix_sim helix_replay helix_scene helix_io helix_core Threads::Threads
+  PRIVATE_DEPS fmt::fmt
 )

@@ -1,9 +1,11 @@
 #include "acquire/device_spec.hpp"
 
 #include <memory>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/rig_profile.hpp"
+#include "device/replay/replay_device.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/sim_device.hpp"
 
@@ -22,10 +24,21 @@ std::unique_ptr<Device> make_sim(const std::string& scene, const DeviceRequest& 
       r.as_fast_as_possible ? sim::Pacing::as_fast_as_possible : sim::Pacing::real_time, name);
 }
 
+std::unique_ptr<Device> make_replay(const std::string& file, const DeviceRequest& r) {
+  // The recording's own rig profile unless one is given; thesis text has none of its own.
+  std::optional<RigProfile> rig;
+  if (!r.rig.empty()) rig = resolve_rig_profile(r.rig);
+  auto source = std::make_shared<replay::ReplaySource>(replay::load_replay_source(file, rig));
+  return std::make_unique<replay::ReplayDevice>(
+      std::move(source),
+      r.as_fast_as_possible ? replay::Pacing::as_fast_as_possible : replay::Pacing::real_time);
+}
+
 }  // namespace
 
 std::vector<std::string> device_drivers() {
-  return {"sim:SCENE (the virtual rig; a built-in scene name or a scene file)"};
+  return {"sim:SCENE (the virtual rig; a built-in scene name or a scene file)",
+          "replay:FILE (a .hxs recording or thesis text played back as a device)"};
 }
 
 std::unique_ptr<Device> make_device(const DeviceRequest& r) {
@@ -36,6 +49,11 @@ std::unique_ptr<Device> make_device(const DeviceRequest& r) {
     if (argument.empty())
       throw Error::usage("--device", "'sim:' needs a scene, e.g. sim:two-objects");
     return make_sim(argument, r);
+  }
+  if (driver == "replay") {
+    if (argument.empty())
+      throw Error::usage("--device", "'replay:' needs a file, e.g. replay:scan.hxs");
+    return make_replay(argument, r);
   }
   std::string known;
   for (const auto& d : device_drivers()) known += "\n  " + d;

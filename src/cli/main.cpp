@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   helix::cli::add_demo_verb(app, result);
   helix::cli::add_scenes_verb(app, result);
   helix::cli::add_simulate_verb(app, result);
+  helix::cli::add_plan_verb(app, result);
+  helix::cli::add_measure_verb(app, result);
   helix::cli::add_process_verb(app, result);
   helix::cli::add_inspect_verb(app, result);
   helix::cli::add_convert_verb(app, result);

@@ -14,6 +14,8 @@ struct VerbResult {
 void add_demo_verb(CLI::App& app, VerbResult& result);
 void add_scenes_verb(CLI::App& app, VerbResult& result);
 void add_simulate_verb(CLI::App& app, VerbResult& result);
+void add_plan_verb(CLI::App& app, VerbResult& result);
+void add_measure_verb(CLI::App& app, VerbResult& result);
 void add_process_verb(CLI::App& app, VerbResult& result);
 void add_inspect_verb(CLI::App& app, VerbResult& result);
 void add_convert_verb(CLI::App& app, VerbResult& result);

@@ -15,3 +15,4 @@ helix_test(test_scene_truth SOURCES test_scene_truth.cpp LIBS helix_scene helix_
 helix_test(test_optics_model SOURCES test_optics_model.cpp LIBS helix_scene)
 helix_test(test_optics_footprint SOURCES test_optics_footprint.cpp LIBS helix_scene)
 helix_test(test_sim_parallel SOURCES test_sim_parallel.cpp LIBS helix_sim helix_scene)
+helix_test(test_replay SOURCES test_replay.cpp LIBS helix_replay helix_io)
