@@ -8,3 +8,5 @@ helix_test(test_engine_preview SOURCES test_engine_preview.cpp LIBS helix_acquir
 helix_test(test_acquire_cli SOURCES test_acquire_cli.cpp LIBS helix_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_acquire_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_acquire_cli helixscan)
+helix_test(test_planner SOURCES test_planner.cpp LIBS helix_acquire)
+helix_test(test_measure SOURCES test_measure.cpp LIBS helix_acquire)
