@@ -18,6 +18,9 @@ helix_library(web
     routes_core.cpp
     routes_device.cpp
     routes_scans.cpp
+    routes_plan.cpp
+    routes_acquisition.cpp
+    acquisition_session.cpp
     server.cpp
   PUBLIC_DEPS helix_process helix_acquire helix_io helix_core PkgConfig::HTTPLIB
               nlohmann_json::nlohmann_json fmt::fmt Threads::Threads

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <functional>
 
+#include "web/acquisition_session.hpp"
 #include "web/data_dir.hpp"
 #include "web/device_session.hpp"
 #include "web/scan_store.hpp"
@@ -19,20 +20,28 @@ namespace helix::web {
 
 struct ApiContext {
   explicit ApiContext(ServerOptions o)
-      : options(std::move(o)), data(options.data_dir), scans(data), device(data) {}
+      : options(std::move(o)),
+        data(options.data_dir),
+        scans(data),
+        device(data),
+        acquisition(device, scans, data) {}
 
   ServerOptions options;
   DataDir data;
   ScanStore scans;
   DeviceSession device;
+  AcquisitionSession acquisition;
   std::function<void()> request_exit;  ///< POST /api/exit: stop after the reply is sent
   std::atomic<bool> stopping{false};   ///< the server is shutting down: streams end
+  std::atomic<int> event_streams{0};   ///< open /api/acquisition/events connections
 };
 
 // One function per route group (routes_*.cpp).
 void add_core_routes(httplib::Server& http, ApiContext& ctx);
 void add_device_routes(httplib::Server& http, ApiContext& ctx);
 void add_scan_routes(httplib::Server& http, ApiContext& ctx);
+void add_plan_routes(httplib::Server& http, ApiContext& ctx);
+void add_acquisition_routes(httplib::Server& http, ApiContext& ctx);
 
 /// Sends the file at `path` (streamed, not read into memory), as an attachment named
 /// `download_name` when that is not empty. 404 when it is not a regular file.

@@ -156,4 +156,14 @@ std::string DeviceSession::spec() const {
   return spec_;
 }
 
+RigProfile DeviceSession::rig() const {
+  std::lock_guard lock(mutex_);
+  return device_ ? device_->rig() : RigProfile{};
+}
+
+bool DeviceSession::as_fast_as_possible() const {
+  std::lock_guard lock(mutex_);
+  return fast_;
+}
+
 }  // namespace helix::web

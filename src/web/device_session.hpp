@@ -40,6 +40,10 @@ class DeviceSession {
 
   /// The spec the device was opened with ("" when none).
   std::string spec() const;
+  /// The open device's rig profile, or the built-in default when none is open.
+  RigProfile rig() const;
+  /// Whether the open device runs without pacing (sim/replay as fast as possible).
+  bool as_fast_as_possible() const;
 
  private:
   nlohmann::json status_locked() const;

@@ -116,6 +116,8 @@ Server::Server(ServerOptions options) {
   add_core_routes(s.http, ctx);
   add_device_routes(s.http, ctx);
   add_scan_routes(s.http, ctx);
+  add_plan_routes(s.http, ctx);
+  add_acquisition_routes(s.http, ctx);
 
   // The built front end; a missing build only means there is no page, the API still works.
   std::error_code ec;
@@ -161,6 +163,8 @@ void Server::stop() {
     s.exit_cv.notify_all();
   }
   s.ctx.stopping = true;
+  // The recording first (finalised, device released), then the streams and the listener.
+  s.ctx.acquisition.shutdown();
   s.http.stop();
   if (s.listener.joinable()) s.listener.join();
 }
