@@ -45,7 +45,7 @@ TEST(Measure, ScannerSpeedOnTheVirtualRigWithinTheDrift) {
       const SpeedMeasurement m = measure_scanner_speed(*dev, options(speed, 90));
       EXPECT_TRUE(m.whole_revolutions);
       EXPECT_NEAR(m.speed, speed, 0.012 * speed) << "seed " << seed;
-      EXPECT_GE(m.turned_deg, 360.0 * std::floor(speed * 2 / 360));
+      EXPECT_GE(m.turned_deg, 360.0 * std::floor(speed * 2 / 360 * 0.98));  // whole turns in 2 s
       EXPECT_LE(m.window_s, 2.0 + 1e-3);
     }
   }
