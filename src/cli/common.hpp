@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "core/params.hpp"
@@ -19,11 +20,13 @@ std::string help_number(double v);
 
 /// Adds one flag per table entry (`--flag`, `--no-flag` for booleans that default to true), with
 /// the unit, default and range in the help text. Values are range-checked by the table afterwards.
+/// Entries whose flag is in `skip` get none (the verb offers that option its own way).
 template <class Options>
 void add_param_flags(CLI::App& app, Options& o, const ParamTable<Options>& table,
-                     const std::string& group = "") {
+                     const std::string& group = "", const std::set<std::string>& skip = {}) {
   for (const auto& e : table.entries()) {
     const auto& s = e.spec;
+    if (skip.count(s.flag)) continue;
     std::string help = s.help;
     std::visit(
         [&](auto m) {

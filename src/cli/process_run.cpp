@@ -1,4 +1,4 @@
-/// The body of `helixscan process` and of the demo's second step (SPEC §3, §4.1, §8).
+/// The body of `helixscan process` and of the demo's second step (SPEC §3, §4, §4.1, §8).
 
 #include "cli/process_run.hpp"
 
@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <map>
 #include <optional>
 
 #include "cli/common.hpp"
@@ -16,98 +15,240 @@
 #include "io/file_util.hpp"
 #include "io/format_detect.hpp"
 #include "io/organized_scan.hpp"
+#include "io/ply_writer.hpp"
 #include "io/point_cloud.hpp"
 #include "io/preprocessed_text.hpp"
 #include "io/raw_scan.hpp"
+#include "process/pipeline_report.hpp"
 #include "process/report.hpp"
 
 namespace helix::cli {
 
 namespace {
 
+using process::PipelineOptions;
+using process::Stage;
+
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
 }
+
+// Every stage's table with its options member in each of `o...` (the one list the flags, the
+// "given" record and the overlay walk, so a stage added here is added everywhere).
+template <class F, class... O>
+void each_table(F&& f, O&... o) {
+  f("Preprocessing (3.3.1)", process::PreprocessOptions::params(), o.preprocess...);
+  f("Noisy points (3.30-3.31)", process::NoiseOptions::params(), o.noise...);
+  f("Segmentation (3.2.2)", process::SegmentOptions::params(), o.segment...);
+  f("Triangulation (3.32-3.34)", process::TriangulateOptions::params(), o.triangulate...);
+  f("Sharp edges and corners", process::SharpFeatureOptions::params(), o.sharp_features...);
+  f("Line fitting (3.35-3.41)", process::LineFitOptions::params(), o.line_fit...);
+}
+
+std::string given_key(const std::string& owner, const std::string& key) {
+  return owner + "." + key;
+}
+
+// Copies from `flags` into `into` the members whose flags the command line set.
+template <class Opts>
+void overlay(const ParamTable<Opts>& table, Opts& into, const Opts& flags,
+             const std::set<std::string>& given) {
+  for (const auto& e : table.entries())
+    if (given.count(given_key(table.owner(), e.spec.key)))
+      std::visit([&](auto m) { into.*m = flags.*m; }, e.member);
+}
+
+std::string create_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error::device(dir, "cannot create the output folder: " + ec.message());
+  return dir;
+}
+
+// The scan as a grid, whatever it came as: raw helix samples go through preprocessing (3.3.1),
+// a real-sensor organized scan is a grid already.
+struct LoadedScan {
+  process::ReportInput input;
+  std::optional<RigProfile> rig;
+  std::optional<process::PreprocessResult> pre;
+  Grid organized;
+  Grid& grid() { return pre ? pre->grid : organized; }
+};
 
 }  // namespace
 
 void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
   if (with_rig)
     cmd.add_option("--rig", r.rig,
-                   "rig profile: ar4000-helical or a JSON file (default: the recording's, or "
-                   "ar4000-helical for text)");
+                   "rig profile of a raw helix scan: ar4000-helical or a JSON file (default: the "
+                   "recording's, or ar4000-helical for text)");
   cmd.add_option("--format", r.points_format, "point cloud format of points.<format>")
       ->check(CLI::IsMember({"ply", "obj", "pcd", "xyz", "csv"}))
       ->capture_default_str();
   cmd.add_flag("--ascii", r.ascii, "write PLY/PCD as text instead of binary");
-  add_param_flags(cmd, r.preprocess, process::PreprocessOptions::params(), "Preprocessing");
+  cmd.add_flag_callback(
+      "--no-preprocessed", [&r] { r.write_preprocessed = false; },
+      "do not write preprocessed.txt (the thesis' text of the points; slow to write for big "
+      "scans)");
+  cmd.add_option("--pipeline", r.pipeline_file,
+                 "the stages and their options as data: a JSON list of {\"stage\": NAME, KEY: "
+                 "VALUE...} (docs/processing.md); flags given as well override its values")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--segment", r.segment_spec,
+                 "segmentation METHOD[:key=value,...], METHOD one of constant, dietmayer, santos, "
+                 "lee, abd (e.g. dietmayer:c0_m=0.05)")
+      ->group("Segmentation (3.2.2)");
+  cmd.add_flag("--line-fit", r.line_fit,
+               "fit a line per object and tour, project the points on it and re-mesh "
+               "(mesh-linefit.ply)")
+      ->group("Line fitting (3.35-3.41)");
+  // The segment table's method flag is --segment itself, which here also takes the method's
+  // parameters (METHOD:k=v).
+  each_table([&](const char* group, const auto& table,
+                 auto& opts) { add_param_flags(cmd, opts, table, group, {"segment"}); },
+             r.pipeline);
+}
+
+void note_given_flags(const CLI::App& cmd, ProcessRequest& r) {
+  r.given_flags.clear();
+  each_table(
+      [&](const char*, const auto& table, const auto&) {
+        for (const auto& e : table.entries()) {
+          std::size_t n = 0;
+          for (const std::string& name : {"--" + e.spec.flag, "--no-" + e.spec.flag})
+            if (const CLI::Option* opt = cmd.get_option_no_throw(name)) n += opt->count();
+          if (n > 0) r.given_flags.insert(given_key(table.owner(), e.spec.key));
+        }
+      },
+      r.pipeline);
+}
+
+PipelineOptions resolve_pipeline(const ProcessRequest& r) {
+  // The file (or the defaults), then every flag the command line set; --segment replaces the
+  // segmentation options, with the segment flags given beside it on top.
+  PipelineOptions o =
+      r.pipeline_file.empty() ? r.pipeline : process::read_pipeline_file(r.pipeline_file);
+  auto overlay_all = [&] {
+    each_table([&](const char*, const auto& table, auto& into,
+                   const auto& flags) { overlay(table, into, flags, r.given_flags); },
+               o, r.pipeline);
+  };
+  overlay_all();
+  if (!r.segment_spec.empty()) {
+    o.segment = process::parse_segment_spec(r.segment_spec);
+    overlay_all();
+  }
+  if (r.line_fit && !o.runs(Stage::line_fit)) o.stages.push_back(Stage::line_fit);
+  process::validate(o, r.pipeline_file.empty() ? "process" : r.pipeline_file);
+  return o;
 }
 
 nlohmann::ordered_json run_processing(const ProcessRequest& args) {
-  process::PreprocessOptions::params().validate(args.preprocess);
-  // Preprocessing (3.3.1) turns raw helix samples into points; a real-sensor scan is points
-  // already, and no stage after preprocessing runs here yet, so there is nothing to do with it.
-  if (io::detect_format(args.input) == io::FileFormat::organized)
-    throw Error::input(args.input,
-                       std::string("is a real-sensor organized scan (") +
-                           io::describe(io::detect_organized_format(args.input)) +
-                           ") whose points are already Cartesian; `process` preprocesses a raw "
-                           "helix scan: a .hxs recording or the thesis' acquisition text. For this "
-                           "scan's points use `helixscan convert " +
-                           args.input + " -o points.ply`, for what it holds `helixscan inspect " +
-                           args.input + "`");
+  const PipelineOptions options = resolve_pipeline(args);
+  const bool organized = io::detect_format(args.input) == io::FileFormat::organized;
+  const std::size_t grid_stages = options.stages.size() - (options.runs(Stage::preprocess) ? 1 : 0);
+  ProgressBar progress("process", grid_stages + 3);
+  process::StageTimes timing;
 
-  std::map<std::string, double> timing_ms;
-  ProgressBar progress("process", 3);
-
+  // Read (and for raw helix samples, preprocess): the samples are dropped once they are points.
   auto t = std::chrono::steady_clock::now();
-  std::optional<RigProfile> rig;
-  if (!args.rig.empty()) rig = resolve_rig_profile(args.rig);
-  io::RawScan scan = io::load_raw_scan(args.input, rig);
-  timing_ms["read"] = ms_since(t);
-  progress.update(1);
+  LoadedScan scan;
+  if (organized) {
+    scan.organized = io::read_organized_scan(args.input);
+    scan.input = {args.input, io::to_string(io::detect_organized_format(args.input)),
+                  scan.organized.size(), 0, 0};
+    timing.emplace_back("read", ms_since(t));
+    progress.update(2);
+  } else {
+    std::optional<RigProfile> rig;
+    if (!args.rig.empty()) rig = resolve_rig_profile(args.rig);
+    io::RawScan raw = io::load_raw_scan(args.input, rig);
+    timing.emplace_back("read", ms_since(t));
+    progress.update(1);
+    t = std::chrono::steady_clock::now();
+    scan.pre = process::preprocess(raw.samples, raw.rig, options.preprocess);
+    timing.emplace_back("preprocess", ms_since(t));
+    progress.update(2);
+    scan.input = {raw.path, io::raw_format_name(raw.format), raw.samples.size(), raw.gaps,
+                  raw.lost_samples};
+    scan.rig = raw.rig;
+  }
 
-  t = std::chrono::steady_clock::now();
-  process::PreprocessResult pre = process::preprocess(scan.samples, scan.rig, args.preprocess);
-  timing_ms["preprocess"] = ms_since(t);
-  progress.update(2);
+  std::uint64_t done = 2;
+  const process::PipelineResult result =
+      process::run_pipeline(scan.grid(), options, [&](Stage) { progress.update(++done); });
 
-  std::error_code ec;
-  std::filesystem::create_directories(args.output_dir, ec);
-  if (ec) throw Error::device(args.output_dir, "cannot create the output folder: " + ec.message());
-  const std::filesystem::path dir(args.output_dir);
-  const std::string points_path = (dir / ("points." + args.points_format)).string();
-  const std::string preprocessed_path = (dir / "preprocessed.txt").string();
+  const std::filesystem::path dir(create_output_dir(args.output_dir));
+  nlohmann::ordered_json outputs;
   const std::string report_path = (dir / "report.json").string();
+  outputs["report"] = report_path;
 
   t = std::chrono::steady_clock::now();
-  io::write_cloud(points_path, io::cloud_from_grid(pre.grid), {args.ascii});
-  io::write_preprocessed_text(preprocessed_path, pre.grid);
-  timing_ms["write"] = ms_since(t);
+  const std::string points_path = (dir / ("points." + args.points_format)).string();
+  io::write_cloud(points_path, io::cloud_from_grid(scan.grid()), {args.ascii});
+  outputs["points"] = points_path;
+  if (result.mesh) {
+    const std::string mesh_path = (dir / "mesh.ply").string();
+    io::write_ply(mesh_path, io::cloud_from_grid(scan.grid(), &*result.mesh), {args.ascii});
+    outputs["mesh"] = mesh_path;
+  }
+  if (result.mesh_linefit) {
+    // Its vertices are the projected points; their cells give the attributes of the originals.
+    const std::string path = (dir / "mesh-linefit.ply").string();
+    io::write_ply(path, io::cloud_from_grid(scan.grid(), &*result.mesh_linefit), {args.ascii});
+    outputs["mesh_linefit"] = path;
+  }
+  if (scan.pre && args.write_preprocessed) {
+    const std::string path = (dir / "preprocessed.txt").string();
+    io::write_preprocessed_text(path, scan.grid());
+    outputs["preprocessed"] = path;
+  }
+  const double write_ms = ms_since(t);
   progress.finish();
 
   nlohmann::ordered_json report =
-      process::make_report({scan.path, io::raw_format_name(scan.format), scan.samples.size(),
-                            scan.gaps, scan.lost_samples},
-                           scan.rig, pre, timing_ms);
-  report["outputs"] = {
-      {"report", report_path}, {"points", points_path}, {"preprocessed", preprocessed_path}};
+      scan.pre ? process::make_report(scan.input, *scan.rig, *scan.pre, timing)
+               : process::make_report(scan.input, scan.grid(), timing);
+  process::add_pipeline_sections(report, options, result);
+  process::add_timing(report, {{"write", write_ms}});
+  report["outputs"] = std::move(outputs);
   io::write_file_atomically(report_path, [&](std::ostream& out) { out << report.dump(2) << '\n'; });
   return report;
 }
 
 std::string describe_processing(const nlohmann::ordered_json& report) {
   const auto& in = report.at("input");
-  const auto& pre = report.at("preprocess");
-  const auto& out = report.at("outputs");
-  return fmt::format(
-      "{} ({}, {} samples): {} tours, {} points, {} jumps (largest {} counts)\n  {}\n  {}\n  {}",
-      in.at("path").get<std::string>(), in.at("format").get<std::string>(),
-      in.at("samples").get<std::uint64_t>(), pre.at("tours").get<std::uint64_t>(),
-      pre.at("points").get<std::uint64_t>(), pre.at("jumps").get<std::uint64_t>(),
-      pre.at("max_jump_counts").get<std::uint32_t>(), out.at("report").get<std::string>(),
-      out.at("points").get<std::string>(), out.at("preprocessed").get<std::string>());
+  std::string s =
+      fmt::format("{} ({}, {} samples)", in.at("path").get<std::string>(),
+                  in.at("format").get<std::string>(), in.at("samples").get<std::uint64_t>());
+  if (report.contains("preprocess")) {
+    const auto& pre = report.at("preprocess");
+    s += fmt::format(": {} tours, {} points, {} jumps (largest {} counts)",
+                     pre.at("tours").get<std::uint64_t>(), pre.at("points").get<std::uint64_t>(),
+                     pre.at("jumps").get<std::uint64_t>(),
+                     pre.at("max_jump_counts").get<std::uint32_t>());
+  } else if (report.contains("grid")) {
+    const auto& g = report.at("grid");
+    s += fmt::format(": {} × {} grid, {} points", g.at("rows").get<std::uint64_t>(),
+                     g.at("cols").get<std::uint64_t>(), g.at("points").get<std::uint64_t>());
+  }
+  if (report.contains("noise"))
+    s += fmt::format("; {} noisy ({})", report["noise"].at("noisy_points").get<std::uint64_t>(),
+                     report["noise"].at("method").get<std::string>());
+  if (report.contains("objects")) {
+    std::size_t environment = 0;
+    for (const auto& o : report.at("objects")) environment += o.at("environment").get<bool>();
+    s += fmt::format("; {} segments ({}), {} objects + {} environment",
+                     report["segmentation"].at("segments").get<std::uint64_t>(),
+                     report["segmentation"].at("method").get<std::string>(),
+                     report["objects"].size() - environment, environment);
+  }
+  if (report.contains("mesh"))
+    s += fmt::format("; mesh {} triangles", report["mesh"].at("triangles").get<std::uint64_t>());
+  for (const auto& [name, path] : report.at("outputs").items())
+    s += "\n  " + path.get<std::string>();
+  return s;
 }
 
 }  // namespace helix::cli

@@ -44,9 +44,10 @@ int run_demo(DemoRequest& d) {
   }
   fmt::print("{}\n{}\n", describe_simulation(simulated), describe_processing(report));
   fmt::print(
-      "\nOpen {} in CloudCompare, MeshLab or Open3D; {} says what was found.\n"
+      "\nOpen {} or {} in CloudCompare, MeshLab or Open3D; {} says what was found.\n"
       "Other scenes: helixscan scenes; then helixscan demo --scene NAME -o DIR.\n",
       report.at("outputs").at("points").get<std::string>(),
+      report.at("outputs").value("mesh", std::string("(no mesh)")),
       report.at("outputs").at("report").get<std::string>());
   return 0;
 }
@@ -70,7 +71,8 @@ void add_demo_verb(CLI::App& app, VerbResult& result) {
   CLI::App* cmd = app.add_subcommand(
       "demo",
       "The embedded default: scan a built-in scene on the virtual rig, process it, and write the "
-      "recording, its ground truth, report.json, the point cloud and preprocessed.txt into DIR");
+      "recording, its ground truth, report.json, the point cloud, the mesh and preprocessed.txt "
+      "into DIR");
   cmd->add_option("--scene", d->simulate.scene, "built-in scene (helixscan scenes) or scene file")
       ->capture_default_str();
   cmd->add_option("-o,--output", d->output_dir, "output folder (created if missing)")
@@ -81,6 +83,7 @@ void add_demo_verb(CLI::App& app, VerbResult& result) {
   add_processing_flags(*cmd, d->process, /*with_rig=*/false);
   cmd->callback([&result, d, cmd] {
     d->simulate.sampling_time_given = cmd->count("--sampling-time") > 0;
+    note_given_flags(*cmd, d->process);
     result.exit_code = run_verb("demo", [&] { return run_demo(*d); });
   });
 }

@@ -1,5 +1,5 @@
-/// `helixscan process INPUT -o DIR`: preprocess a raw scan (3.3.1) and write the report, the
-/// point cloud and the preprocessed text (SPEC §3, §4.1, §8).
+/// `helixscan process INPUT -o DIR`: the processing pipeline (3.3.1–3.3.2) on a raw helix scan or
+/// a real-sensor organized scan, writing the report, the point cloud and the meshes (SPEC §4, §8).
 
 #include <fmt/core.h>
 
@@ -16,17 +16,20 @@ void add_process_verb(CLI::App& app, VerbResult& result) {
   auto json = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand(
       "process",
-      "Preprocess a raw scan (.hxs or thesis text) into report.json, points.ply and "
-      "preprocessed.txt");
-  sub->add_option("input", args->input, "raw scan: a .hxs recording or the thesis' text")
+      "Process a scan into report.json, points.ply (noise flag and segment filled), mesh.ply, "
+      "mesh-linefit.ply with --line-fit and, for a raw helix scan, preprocessed.txt");
+  sub->add_option("input", args->input,
+                  "a .hxs recording, the thesis' text, or a real-sensor organized scan (3DTK .3d, "
+                  "PCD, Ouster pcap + .json, SICK scan CSV)")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", args->output_dir, "output folder (created if missing)")
       ->required();
   sub->add_flag("--json", *json, "print the report as JSON on stdout");
   add_processing_flags(*sub, *args);
-  sub->callback([args, json, &result] {
+  sub->callback([args, json, sub, &result] {
     result.exit_code = run_verb("process", [&] {
+      note_given_flags(*sub, *args);
       const nlohmann::ordered_json report = run_processing(*args);
       if (*json)
         fmt::print("{}\n", report.dump(2));

@@ -2,5 +2,7 @@ helix_library(process
   SOURCES
     preprocess.cpp
     report.cpp
+    pipeline.cpp
+    pipeline_report.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json
 )

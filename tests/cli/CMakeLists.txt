@@ -1,5 +1,6 @@
 # These tests run the built binary as a user would, so it must be built first.
-foreach(t test_inspect test_process_cli test_convert_cli test_scenes_cli test_real_scans_cli)
+foreach(t test_inspect test_process_cli test_convert_cli test_scenes_cli test_real_scans_cli
+          test_pipeline_cli)
   helix_test(${t} SOURCES ${t}.cpp LIBS helix_io nlohmann_json::nlohmann_json)
   target_compile_definitions(${t} PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
   add_dependencies(${t} helixscan)

@@ -123,16 +123,18 @@ TEST(RealScansCli, ConvertToARawFormatIsExit2) {
   }
 }
 
-TEST(RealScansCli, ProcessRefusesWithExit3AndPointsToConvert) {
+TEST(RealScansCli, ProcessRunsTheStagesAfterPreprocessing) {
+  // A real-sensor scan is points already: every stage but preprocessing runs on its grid
+  // (tests/cli/test_pipeline_cli.cpp checks the outputs in detail).
   const std::string dir = test::test_dir();
   const CliRun r = helixscan("process " + kOuster + " -o " + dir + "/out");
-  EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("real-sensor organized scan (Ouster libpcap capture)"), std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("a .hxs recording or the thesis' acquisition text"), std::string::npos);
-  EXPECT_NE(r.err.find("helixscan convert " + kOuster), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));  // no report, not even the folder
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::json::parse(test::slurp(dir + "/out/report.json"));
+  EXPECT_EQ(report.at("input").at("format"), "ouster_pcap");
+  EXPECT_FALSE(report.contains("preprocess"));
+  EXPECT_EQ(report.at("grid").at("points"), 27310);
+  EXPECT_TRUE(report.contains("mesh"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/preprocessed.txt"));
 }
 
 TEST(RealScansCli, AnAsciiPcdOfFourFieldsIsNotTakenForThesisText) {
@@ -147,7 +149,7 @@ TEST(RealScansCli, AnAsciiPcdOfFourFieldsIsNotTakenForThesisText) {
   EXPECT_EQ(j.at("valid_points"), 2);
   EXPECT_EQ(j.at("extents_m").at("x"), nlohmann::json::array({1.0, 5.0}));
   EXPECT_EQ(helixscan("convert " + pcd + " -o " + dir + "/four.xyz").exit_code, 0);
-  EXPECT_EQ(helixscan("process " + pcd + " -o " + dir + "/out").exit_code, 3);
+  EXPECT_EQ(helixscan("process " + pcd + " -o " + dir + "/out").exit_code, 0);
 }
 
 TEST(RealScansCli, SharedScansInspectAndConvert) {
@@ -173,7 +175,7 @@ TEST(RealScansCli, SharedScansInspectAndConvert) {
     const CliRun r = helixscan("convert " + c.path + " -o " + out);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(io::read_ply(out).vertices.size(), valid);
-    EXPECT_EQ(helixscan("process " + c.path + " -o " + dir + "/out").exit_code, 3);
+    EXPECT_EQ(helixscan("process " + c.path + " -o " + dir + "/" + c.format).exit_code, 0);
   }
 }
 

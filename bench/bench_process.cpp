@@ -1,0 +1,237 @@
+/// The whole `helixscan process` (read a recording → preprocess → every stage → report.json +
+/// points.ply + mesh.ply) against the least any processing must cost, measured in the same run:
+/// reading that recording and writing the same number of bytes with no processing (goal ≤ 3×).
+/// Also the cost per sample at 100 k, 1 M and 10 M samples (goal: flat) and the peak memory per
+/// sample (goal ≤ 100 bytes), measured in a forked child as its high-water RSS above its start.
+
+#include <benchmark/benchmark.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/process_run.hpp"
+#include "io/hxs_writer.hpp"
+#include "io/raw_scan.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path& work_dir() {
+  static const fs::path dir = [] {
+    const fs::path d =
+        fs::temp_directory_path() / ("helix-bench-process-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// A helical scan of a room-sized cylinder (3 ± 0.5 m) with a box 1 m nearer in one sector, so
+// segmentation and triangulation meet depth steps: the head at 460 °/s, the mirror at 90 °/min,
+// 15 000 samples/s (bench/synthetic_scan.hpp, written block by block so 10 M samples never sit in
+// memory at once).
+void fill(std::vector<helix::Sample>& block, std::size_t first, std::uint64_t& lcg) {
+  constexpr double kRateHz = 15000.0, kHeadDegS = 460.0, kMirrorDegS = 90.0 / 60.0;
+  for (std::size_t b = 0; b < block.size(); ++b) {
+    const double t = static_cast<double>(first + b) / kRateHz;
+    const double azimuth_deg = std::fmod(kHeadDegS * t, 360.0);
+    const double e2_deg = std::fmod(kMirrorDegS * t, 360.0);
+    helix::Sample& s = block[b];
+    s = {};
+    s.raw_e1 = static_cast<std::uint32_t>(azimuth_deg / 360.0 * 6152.0) + 1;
+    s.e2_deg = e2_deg;
+    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double noise_m = (static_cast<double>(lcg >> 40) / 16777216.0 - 0.5) * 0.002;
+    const bool box = azimuth_deg > 80.0 && azimuth_deg < 110.0 && std::fmod(e2_deg, 40.0) > 10.0;
+    s.range_m = (box ? 2.0 : 3.0 + std::sin(azimuth_deg * 0.0174533) * 0.5) + noise_m;
+    s.amplitude = static_cast<std::uint8_t>(100 + (lcg >> 60));
+    s.time_ns = static_cast<std::int64_t>(t * 1e9);
+  }
+}
+
+const std::string& recording(std::size_t samples) {
+  static std::map<std::size_t, std::string> made;
+  auto it = made.find(samples);
+  if (it != made.end()) return it->second;
+  const std::string path = (work_dir() / ("scan-" + std::to_string(samples) + ".hxs")).string();
+  helix::io::RecordingHeader header;
+  header.device.name = "bench:synthetic";
+  header.rig = helix::default_rig_profile();
+  helix::io::RecordingWriter writer;
+  writer.open(path, header);
+  std::vector<helix::Sample> block(1 << 16);
+  std::uint64_t lcg = 12345;
+  for (std::size_t first = 0; first < samples; first += block.size()) {
+    block.resize(std::min(block.size(), samples - first));
+    fill(block, first, lcg);
+    writer.append(first, 0, block);
+  }
+  writer.close();
+  return made.emplace(samples, path).first->second;
+}
+
+helix::cli::ProcessRequest request(std::size_t samples, const std::string& out) {
+  helix::cli::ProcessRequest r;
+  r.input = recording(samples);
+  r.output_dir = (work_dir() / out).string();
+  r.write_preprocessed = false;  // the goal's outputs: report, points and mesh
+  return r;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The baseline: read the recording, then write as many bytes as processing writes, to the same
+// kind of files, with no processing at all.
+struct Baseline {
+  std::vector<std::pair<std::string, std::uintmax_t>> files;
+  std::string bytes;
+
+  explicit Baseline(const nlohmann::ordered_json& report) {
+    std::uintmax_t largest = 0;
+    for (const char* key : {"report", "points", "mesh"}) {
+      const std::string path = report.at("outputs").at(key).get<std::string>();
+      files.emplace_back(fs::path(path).filename().string(), fs::file_size(path));
+      largest = std::max(largest, files.back().second);
+    }
+    bytes.assign(largest, 'x');
+  }
+
+  void run(const std::string& input, const fs::path& dir) const {
+    const helix::io::RawScan scan = helix::io::load_raw_scan(input);
+    benchmark::DoNotOptimize(scan.samples.data());
+    fs::create_directories(dir);
+    for (const auto& [name, size] : files) {
+      std::ofstream out(dir / name, std::ios::binary);
+      out.write(bytes.data(), static_cast<std::streamsize>(size));
+    }
+  }
+};
+
+// Peak memory of one whole process run, in a forked child (so what the benchmark process holds,
+// and what earlier runs left in its heap, do not count): VmHWM at the end minus VmRSS at the
+// start. Runs before any other benchmark so the parent has no worker threads yet.
+long status_kib(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  long value = -1;
+  while (in >> key) {
+    if (key == field) {
+      in >> value;
+      return value;
+    }
+    in.ignore(1 << 12, '\n');
+  }
+  return -1;
+}
+
+void BM_PeakMemoryPerSample(benchmark::State& state) {
+  const auto samples = static_cast<std::size_t>(state.range(0));
+  const helix::cli::ProcessRequest req = request(samples, "memory");
+  double bytes_per_sample = -1;
+  for (auto _ : state) {
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      state.SkipWithError("pipe failed");
+      return;
+    }
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::close(fds[0]);
+      const long start_kib = status_kib("VmRSS:");
+      helix::cli::run_processing(req);
+      const double delta = static_cast<double>(status_kib("VmHWM:") - start_kib) * 1024.0;
+      (void)!::write(fds[1], &delta, sizeof delta);
+      ::_exit(0);
+    }
+    ::close(fds[1]);
+    double delta = -1;
+    const bool got = ::read(fds[0], &delta, sizeof delta) == static_cast<ssize_t>(sizeof delta);
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      state.SkipWithError("the child run failed");
+      return;
+    }
+    bytes_per_sample = delta / static_cast<double>(samples);
+  }
+  state.counters["peak_bytes_per_sample"] = bytes_per_sample;
+}
+BENCHMARK(BM_PeakMemoryPerSample)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Arg(10'000'000)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The whole process, per sample.
+void BM_Process(benchmark::State& state) {
+  const auto samples = static_cast<std::size_t>(state.range(0));
+  const helix::cli::ProcessRequest req = request(samples, "process");
+  std::map<std::string, double> stage_ms;
+  for (auto _ : state) {
+    const auto report = helix::cli::run_processing(req);
+    for (const auto& [stage, ms] : report.at("timing_ms").items())
+      stage_ms[stage] += ms.get<double>();
+  }
+  state.counters["per_sample"] = benchmark::Counter(
+      static_cast<double>(samples),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  // Where the time goes (ms per run), to optimise what the figures show.
+  if (samples == 1'000'000)
+    for (const auto& [stage, ms] : stage_ms)
+      state.counters["ms_" + stage] = ms / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Process)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Arg(10'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Process and baseline alternating in each iteration, so both see the same machine load; the
+// time shown is the process', `x_baseline` the ratio of the two totals (goal ≤ 3).
+void BM_ProcessVsBaseline(benchmark::State& state) {
+  const auto samples = static_cast<std::size_t>(state.range(0));
+  const helix::cli::ProcessRequest req = request(samples, "ratio");
+  const Baseline baseline(helix::cli::run_processing(req));
+  double process_s = 0, baseline_s = 0;
+  for (auto _ : state) {
+    auto t = std::chrono::steady_clock::now();
+    baseline.run(req.input, work_dir() / "baseline");
+    const double b = seconds_since(t);
+    t = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(helix::cli::run_processing(req));
+    const double p = seconds_since(t);
+    baseline_s += b;
+    process_s += p;
+    state.SetIterationTime(p);
+  }
+  state.counters["x_baseline"] = process_s / baseline_s;
+  state.counters["baseline_ms"] = baseline_s * 1e3 / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ProcessVsBaseline)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseManualTime();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::error_code ec;
+  fs::remove_all(work_dir(), ec);
+  return 0;
+}
