@@ -2,5 +2,7 @@ helix_library(process
   SOURCES
     preprocess.cpp
     report.cpp
+    resolution.cpp
+    noise.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json
 )

@@ -1,0 +1,88 @@
+#include "process/resolution.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace helix::process {
+
+namespace {
+
+struct Xyz {
+  std::span<const double> x, y, z;
+  double distance(std::size_t a, std::size_t b) const {
+    const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+};
+
+/// Mean 3D distance between cell (row, j) and cell (other, j) over the columns where both are
+/// valid.
+double mean_row_distance(const Grid& g, const Xyz& p, std::span<const std::uint8_t> valid,
+                         std::size_t row, std::size_t other) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  const std::size_t a0 = g.index(row, 0), b0 = g.index(other, 0);
+  for (std::size_t j = 0; j < g.cols(); ++j) {
+    if (valid[a0 + j] && valid[b0 + j]) {
+      sum += p.distance(a0 + j, b0 + j);
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+/// Mean 3D distance from each valid cell of `row` to its valid horizontal neighbour `step` on
+/// (across the seam on a helix), for grids without a known column step.
+double measured_horizontal(const Grid& g, const Xyz& p, std::span<const std::uint8_t> valid,
+                           std::size_t row, std::size_t step) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = g.index(row, 0), end = k + g.cols(); k < end; ++k) {
+    const std::size_t q = g.right(k, step);
+    if (q != Grid::npos && valid[k] && valid[q]) {
+      sum += p.distance(k, q);
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+}  // namespace
+
+std::vector<TourResolution> tour_resolutions(const Grid& grid, int stepsize) {
+  if (stepsize < 1)
+    throw Error::usage("resolution",
+                       "stepsize is " + std::to_string(stepsize) + ", expected an integer >= 1");
+  const auto range = grid.get<double>(channel::kRangeM);
+  const auto valid = grid.get<std::uint8_t>(channel::kValid);
+  const Xyz p{grid.get<double>(channel::kXM), grid.get<double>(channel::kYM),
+              grid.get<double>(channel::kZM)};
+  const auto step = static_cast<std::size_t>(stepsize);
+  const double alpha = static_cast<double>(stepsize) * grid.col_step_rad();  // Eq. 3.26 × s
+
+  std::vector<TourResolution> out(grid.rows());
+  for (std::size_t i = 0; i < grid.rows(); ++i) {
+    TourResolution& t = out[i];
+    t.tour = static_cast<int>(i);
+    // Eq. 3.25, divided by the valid count rather than 6152 so that holes do not shrink it.
+    double sum = 0.0;
+    for (std::size_t k = grid.index(i, 0), end = k + grid.cols(); k < end; ++k) {
+      if (valid[k]) {
+        sum += range[k];
+        ++t.valid_points;
+      }
+    }
+    t.average_range_m = t.valid_points ? sum / static_cast<double>(t.valid_points) : 0.0;
+    // Eq. 3.27: √(2r̄² − 2r̄² cos α), written as 2 r̄ sin(α/2) (the same, without cancellation).
+    t.horizontal_m = alpha > 0 ? 2.0 * t.average_range_m * std::sin(alpha / 2.0)
+                               : measured_horizontal(grid, p, valid, i, step);
+    // Eq. 3.28 over valid pairs; the last row looks back (it has no next row).
+    if (grid.rows() > 1)
+      t.vertical_m = mean_row_distance(grid, p, valid, i, i + 1 < grid.rows() ? i + 1 : i - 1);
+    t.diagonal_m = std::hypot(t.horizontal_m, t.vertical_m);  // Eq. 3.29
+  }
+  return out;
+}
+
+}  // namespace helix::process
