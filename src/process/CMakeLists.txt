@@ -2,6 +2,8 @@ helix_library(process
   SOURCES
     preprocess.cpp
     report.cpp
+    resolution.cpp
+    noise.cpp
     pipeline.cpp
     pipeline_report.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json
