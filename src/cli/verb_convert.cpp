@@ -18,6 +18,7 @@
 #include "io/preprocessed_text.hpp"
 #include "io/raw_scan.hpp"
 #include "io/thesis_text.hpp"
+#include "process/pipeline.hpp"
 #include "process/preprocess.hpp"
 
 namespace helix::cli {
@@ -30,6 +31,7 @@ struct ConvertArgs {
   std::string rig;
   bool preprocessed = false;
   bool ascii = false;
+  bool mesh = false;
 };
 
 bool is_cloud_extension(const std::string& ext) {
@@ -54,6 +56,31 @@ std::string describe(std::size_t n, const char* what) {
   return fmt::format("{} {}", n, what);
 }
 
+// --mesh: the scan's grid (preprocessed when raw) through the default stages up to the sharp
+// features, written as vertices and faces.
+int convert_to_mesh(const ConvertArgs& args, const std::string& ext, io::FileFormat in_format,
+                    const std::optional<RigProfile>& rig) {
+  if (ext != "ply" && ext != "obj")
+    throw Error::usage(args.output, "--mesh writes faces: to .ply or .obj, not ." + ext);
+  if (in_format == io::FileFormat::ply)
+    throw Error::usage(args.input, "--mesh triangulates a scan's grid; a PLY has none");
+  Grid grid;
+  if (in_format == io::FileFormat::organized) {
+    grid = io::read_organized_scan(args.input);
+  } else {
+    const io::RawScan scan = io::load_raw_scan(args.input, rig);
+    grid = std::move(process::preprocess(scan.samples, scan.rig).grid);
+  }
+  process::PipelineOptions options;
+  options.stages.erase(options.stages.begin());  // preprocessing is done (or not needed)
+  const process::PipelineResult result = process::run_pipeline(grid, options);
+  const io::PointCloud cloud = io::cloud_from_grid(grid, &*result.mesh);
+  io::write_cloud(args.output, cloud, {args.ascii});
+  fmt::print("{} → {}: mesh of {} vertices, {}\n", args.input, args.output, cloud.size(),
+             describe(cloud.faces.size(), "triangles"));
+  return 0;
+}
+
 int run_convert(const ConvertArgs& args) {
   const std::string ext = io::lower_extension(args.output);
   const io::FileFormat in_format = io::detect_format(args.input);
@@ -61,6 +88,7 @@ int run_convert(const ConvertArgs& args) {
   if (!args.rig.empty()) rig = resolve_rig_profile(args.rig);
   if (args.preprocessed && ext != "txt")
     throw Error::usage("--preprocessed", "only applies to a .txt output");
+  if (args.mesh) return convert_to_mesh(args, ext, in_format, rig);
 
   if (in_format == io::FileFormat::ply) {
     if (!is_cloud_extension(ext))
@@ -134,6 +162,9 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
                 "with a .txt output: the preprocessed text (order, x, y, z mm, amplitude) instead "
                 "of the acquisition text");
   sub->add_flag("--ascii", args->ascii, "write PLY/PCD as text instead of binary");
+  sub->add_flag("--mesh", args->mesh,
+                "a scan to its mesh (.ply or .obj): processed with the default stages of "
+                "`helixscan process` (noise, segmentation, triangulation), faces written");
   sub->callback([args, &result] {
     result.exit_code = run_verb("convert", [&] { return run_convert(*args); });
   });

@@ -303,5 +303,20 @@ TEST(PipelineCli, DemoWritesTheMeshAndTheFullReport) {
   EXPECT_NE(run.out.find("mesh.ply"), std::string::npos) << run.out;
 }
 
+TEST(PipelineCli, ConvertMeshWritesTheProcessMeshAsObj) {
+  const std::string dir = test::test_dir();
+  ASSERT_EQ(helixscan("process " + kDemo + " -o " + dir + "/p").exit_code, 0);
+  const auto triangles = read_report(dir + "/p").at("mesh").at("triangles").get<std::size_t>();
+  const CliRun run = helixscan("convert " + kDemo + " -o " + dir + "/mesh.obj --mesh");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::ifstream obj(dir + "/mesh.obj");
+  std::size_t faces = 0;
+  for (std::string line; std::getline(obj, line);) faces += line.rfind("f ", 0) == 0;
+  EXPECT_EQ(faces, triangles);
+  const CliRun xyz = helixscan("convert " + kDemo + " -o " + dir + "/mesh.xyz --mesh");
+  EXPECT_EQ(xyz.exit_code, 2);
+  EXPECT_NE(xyz.err.find(".ply or .obj"), std::string::npos) << xyz.err;
+}
+
 }  // namespace
 }  // namespace helix
