@@ -1,6 +1,7 @@
 #include "io/uos3d_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <vector>
 
@@ -201,6 +202,33 @@ std::array<double, 16> Uos3dPose::T_world_scan() const {
   }
   T[15] = 1.0;
   return T;
+}
+
+std::string uos3d_pose_path(const std::string& scan_path) {
+  return std::filesystem::path(scan_path).replace_extension(".pose").string();
+}
+
+void apply_pose(Grid& grid, const std::array<double, 16>& T) {
+  auto x = grid.get<double>(channel::kXM), y = grid.get<double>(channel::kYM),
+       z = grid.get<double>(channel::kZM);
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const double p[3] = {x[k], y[k], z[k]};
+    double w[3];
+    for (std::size_t r = 0; r < 3; ++r)
+      w[r] = T[4 * r] * p[0] + T[4 * r + 1] * p[1] + T[4 * r + 2] * p[2] + T[4 * r + 3];
+    x[k] = w[0];
+    y[k] = w[1];
+    z[k] = w[2];
+  }
+}
+
+Grid read_uos3d_posed(const std::string& path, const Uos3dOptions& options, bool* pose_applied) {
+  Grid grid = read_uos3d(path, options);
+  const std::string pose = uos3d_pose_path(path);
+  const bool has_pose = pose != path && std::filesystem::is_regular_file(pose);
+  if (has_pose) apply_pose(grid, read_uos3d_pose(pose).T_world_scan());
+  if (pose_applied) *pose_applied = has_pose;
+  return grid;
 }
 
 }  // namespace helix::io

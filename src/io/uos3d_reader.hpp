@@ -45,4 +45,16 @@ Grid read_uos3d_bytes(std::string_view bytes, const std::string& name,
 Uos3dPose read_uos3d_pose(const std::string& path);
 Uos3dPose read_uos3d_pose_bytes(std::string_view bytes, const std::string& name);
 
+/// The pose file beside a scan: "dir/scan001.3d" → "dir/scan001.pose".
+std::string uos3d_pose_path(const std::string& scan_path);
+
+/// Moves the grid's points into the world frame, p ← R·p + t (T row-major 4×4, as T_world_scan
+/// gives it). range_m, the beam angles, validity and every other channel stay as measured.
+void apply_pose(Grid& grid, const std::array<double, 16>& T_world_scan);
+
+/// read_uos3d, then the .pose beside the scan applied (3DTK's convention) when there is one;
+/// `pose_applied` (optional) tells whether there was. A malformed .pose throws Error::input.
+Grid read_uos3d_posed(const std::string& path, const Uos3dOptions& options = {},
+                      bool* pose_applied = nullptr);
+
 }  // namespace helix::io

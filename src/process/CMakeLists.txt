@@ -2,5 +2,10 @@ helix_library(process
   SOURCES
     preprocess.cpp
     report.cpp
-  PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json
+    plane_fit.cpp
+    breakpoints.cpp
+    segment_options.cpp
+    environment.cpp
+    segment.cpp
+  PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
 )

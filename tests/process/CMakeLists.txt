@@ -1,3 +1,5 @@
 helix_test(test_preprocess SOURCES test_preprocess.cpp LIBS helix_process)
 helix_test(test_slow_angle_trig SOURCES test_slow_angle_trig.cpp LIBS helix_process)
 helix_test(test_report SOURCES test_report.cpp LIBS helix_process)
+helix_test(test_plane_fit SOURCES test_plane_fit.cpp LIBS helix_process)
+helix_test(test_segment SOURCES test_segment.cpp LIBS helix_process)

@@ -1,0 +1,101 @@
+#include "process/breakpoints.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "process/segment.hpp"
+
+namespace helix::process {
+
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+}
+
+BreakpointTest::BreakpointTest(const SegmentOptions& o, double delta_alpha_rad, bool between_rows) {
+  const double c1 = std::sqrt(2.0 * (1.0 - std::cos(delta_alpha_rad)));  // Eq. 3.2's C1
+  if (o.method == "constant") {
+    kind_ = between_rows ? Kind::dietmayer : Kind::constant;
+    c0_ = o.threshold_m;
+    slope_ = between_rows ? c1 : 0.0;
+  } else if (o.method == "dietmayer") {  // Eq. 3.2
+    kind_ = Kind::dietmayer;
+    c0_ = o.c0_m;
+    slope_ = c1;
+  } else if (o.method == "santos") {  // Eq. 3.3
+    kind_ = Kind::santos;
+    c0_ = o.c0_m;
+    const double half = 0.5 * delta_alpha_rad;
+    const double denom =
+        (std::cos(half) - std::sin(half)) / std::tan(o.beta_deg * kDegToRad);  // cot β (…)
+    if (!(denom > 0.0))
+      throw Error::usage("segment", "santos: cot(beta) (cos(da/2) - sin(da/2)) must be positive");
+    slope_ = c1 / denom;
+  } else if (o.method == "lee") {  // Eq. 3.4
+    kind_ = Kind::lee;
+    ratio_ = o.lee_ratio;
+  } else if (o.method == "abd") {  // Eq. 3.5
+    kind_ = Kind::abd;
+    c0_ = o.sigma_r_m;
+    const double lambda = o.lambda_deg * kDegToRad;
+    if (!(lambda > delta_alpha_rad))
+      throw Error::usage("segment", "abd: parameter 'lambda_deg' (" + format_number(o.lambda_deg) +
+                                        " deg) must exceed the angle between neighbouring beams (" +
+                                        format_number(delta_alpha_rad / kDegToRad) + " deg)");
+    slope_ = std::sin(delta_alpha_rad) / std::sin(lambda - delta_alpha_rad);
+  } else {
+    throw Error::usage(
+        "segment", "unknown method '" + o.method + "', expected constant|dietmayer|santos|lee|abd");
+  }
+}
+
+double BreakpointTest::threshold(double r_i, double r_j) const {
+  switch (kind_) {
+    case Kind::constant:
+      return c0_;
+    case Kind::dietmayer:
+    case Kind::santos:
+      return c0_ + slope_ * std::min(r_i, r_j);
+    case Kind::abd:
+      return c0_ + slope_ * r_i;
+    case Kind::lee:
+      return ratio_;
+  }
+  return c0_;
+}
+
+std::vector<double> neighbour_angles_rad(const Grid& grid, const std::vector<std::uint8_t>& usable,
+                                         bool vertical) {
+  const std::size_t rows = grid.rows(), cols = grid.cols();
+  std::vector<double> angles(rows, 0.0);
+  if (!vertical && grid.col_step_rad() > 0.0) {
+    std::fill(angles.begin(), angles.end(), grid.col_step_rad());
+    return angles;
+  }
+  const auto r = grid.get<double>(channel::kRangeM);
+  const auto x = grid.get<double>(channel::kXM), y = grid.get<double>(channel::kYM),
+             z = grid.get<double>(channel::kZM);
+  std::vector<double> sample;
+  sample.reserve(cols);
+  for (std::size_t row = 0; row < rows; ++row) {
+    sample.clear();
+    for (std::size_t col = 0; col < cols; ++col) {
+      const std::size_t a = grid.index(row, col);
+      const std::size_t b = vertical ? grid.down(a) : (col + 1 < cols ? a + 1 : Grid::npos);
+      if (b == Grid::npos || !usable[a] || !usable[b]) continue;
+      const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
+      const double dr = r[a] - r[b];
+      const double s2 = (dx * dx + dy * dy + dz * dz - dr * dr) / (4.0 * r[a] * r[b]);
+      sample.push_back(2.0 * std::asin(std::sqrt(std::clamp(s2, 0.0, 1.0))));
+    }
+    if (sample.empty()) continue;
+    auto mid = sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2);
+    std::nth_element(sample.begin(), mid, sample.end());
+    angles[row] = *mid;
+  }
+  // The last row has no row below: it keeps its predecessor's angle.
+  if (vertical && rows >= 2) angles[rows - 1] = angles[rows - 2];
+  return angles;
+}
+
+}  // namespace helix::process

@@ -1,0 +1,191 @@
+// The environment apart from the objects (SPEC §4): a floor, wall or ceiling is a plane longer than
+// any object, found by RANSAC over the whole scan; only the connected parts of its inliers that
+// are not thin strips (another surface crossing the plane) are claimed, so an object standing on
+// the floor loses only its bottom few centimetres to the floor and becomes its own component.
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <random>
+
+#include "process/plane_fit.hpp"
+#include "process/segment_cells.hpp"
+#include "process/union_find.hpp"
+
+namespace helix::process::detail {
+
+namespace {
+
+constexpr int kHypotheses = 400;
+constexpr std::size_t kScoreSample = 4000;
+
+struct Plane {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  double d = 0.0;
+  double distance(const Eigen::Vector3d& p) const { return std::abs(n.dot(p) - d); }
+};
+
+Plane from_fit(const PlaneFit& f) {
+  return {f.normal, f.offset_m};
+}
+
+}  // namespace
+
+Eigen::Vector2d robust_extent_m(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 3) return Eigen::Vector2d::Zero();
+  PlaneAccumulator acc;
+  for (const auto& p : points) acc.add(p);
+  const Eigen::Vector3d c = acc.centroid();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - c) * (p - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Vector2d extent;
+  std::vector<double> proj(points.size());
+  for (int axis = 0; axis < 2; ++axis) {
+    const Eigen::Vector3d u = eig.eigenvectors().col(2 - axis);
+    for (std::size_t i = 0; i < points.size(); ++i) proj[i] = u.dot(points[i] - c);
+    const auto lo = static_cast<std::ptrdiff_t>(points.size() / 100);
+    const auto hi = static_cast<std::ptrdiff_t>(points.size() - 1 - points.size() / 100);
+    std::nth_element(proj.begin(), proj.begin() + lo, proj.end());
+    const double a = proj[static_cast<std::size_t>(lo)];
+    std::nth_element(proj.begin(), proj.begin() + hi, proj.end());
+    extent[axis] = proj[static_cast<std::size_t>(hi)] - a;
+  }
+  return extent;
+}
+
+std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
+                                       std::vector<std::int32_t>& env) {
+  const Grid& g = c.grid;
+  const std::size_t n = g.size(), rows = g.rows(), cols = g.cols();
+  env.assign(n, -1);
+  std::vector<EnvPlane> planes;
+  if (o.env_max_planes <= 0) return planes;
+  std::vector<std::uint8_t> tried(n, 0);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(o.seed));
+  // Hypotheses from three cells of one neighbourhood (~1/16 of the rows, 1/32 of the columns):
+  // three random cells of the whole scan rarely lie on one surface.
+  const auto row_win = static_cast<long>(std::max<std::size_t>(2, rows / 16));
+  const auto col_win = static_cast<long>(std::max<std::size_t>(2, cols / 32));
+  const double tol = o.env_tolerance_m;
+  const std::size_t min_piece = static_cast<std::size_t>(o.min_object_points);
+
+  std::vector<std::uint32_t> candidates;
+  std::vector<std::uint8_t> inlier(n, 0);
+  const int max_attempts = 2 * o.env_max_planes + 2;
+  for (int attempt = 0;
+       attempt < max_attempts && static_cast<int>(planes.size()) < o.env_max_planes; ++attempt) {
+    candidates.clear();
+    for (std::size_t k = 0; k < n; ++k)
+      if (c.usable[k] && env[k] < 0 && !tried[k])
+        candidates.push_back(static_cast<std::uint32_t>(k));
+    if (candidates.size() < std::max<std::size_t>(3, min_piece)) break;
+    auto pick = [&](std::size_t m) {
+      return std::uniform_int_distribution<std::size_t>(0, m - 1)(rng);
+    };
+    auto free_cell = [&](std::size_t k) { return c.usable[k] && env[k] < 0 && !tried[k]; };
+    std::vector<Eigen::Vector3d> sample;
+    const std::size_t m = std::min(kScoreSample, candidates.size());
+    sample.reserve(m);
+    for (std::size_t i = 0; i < m; ++i)
+      sample.push_back(c.point(candidates[pick(candidates.size())]));
+
+    Plane best;
+    std::size_t best_score = 0;
+    for (int h = 0; h < kHypotheses; ++h) {
+      const std::size_t a = candidates[pick(candidates.size())];
+      const long ar = static_cast<long>(a / cols), ac = static_cast<long>(a % cols);
+      std::size_t near[2] = {Grid::npos, Grid::npos};
+      for (int j = 0, tries = 0; j < 2 && tries < 20; ++tries) {
+        const long rr = ar + std::uniform_int_distribution<long>(-row_win, row_win)(rng);
+        const long cc = ac + std::uniform_int_distribution<long>(-col_win, col_win)(rng);
+        if (rr < 0 || cc < 0 || rr >= static_cast<long>(rows) || cc >= static_cast<long>(cols))
+          continue;
+        const std::size_t k = g.index(static_cast<std::size_t>(rr), static_cast<std::size_t>(cc));
+        if (k != a && free_cell(k)) near[j++] = k;
+      }
+      if (near[1] == Grid::npos) continue;
+      const Eigen::Vector3d pa = c.point(a);
+      Eigen::Vector3d nn = (c.point(near[0]) - pa).cross(c.point(near[1]) - pa);
+      if (nn.norm() < 1e-12) continue;
+      nn.normalize();
+      const Plane p{nn, nn.dot(pa)};
+      std::size_t score = 0;
+      for (const auto& q : sample) score += p.distance(q) < tol;
+      if (score > best_score) {
+        best_score = score;
+        best = p;
+      }
+    }
+    if (best_score < 3) break;
+    // Refine on the sample, then on every candidate (TLS of the inliers, twice).
+    for (int it = 0; it < 2; ++it) {
+      PlaneAccumulator acc;
+      for (const auto& q : sample)
+        if (best.distance(q) < tol) acc.add(q);
+      if (acc.count() >= 3) best = from_fit(acc.fit());
+    }
+    for (int it = 0; it < 2; ++it) {
+      PlaneAccumulator acc;
+      for (const std::uint32_t k : candidates) {
+        inlier[k] = best.distance(c.point(k)) < tol;
+        if (inlier[k]) acc.add(c.point(k));
+      }
+      if (acc.count() >= 3 && it == 0) best = from_fit(acc.fit());
+    }
+    // Connected parts of the inliers over the grid's links.
+    UnionFind uf(n);
+    for (const std::uint32_t k : candidates) {
+      if (!inlier[k]) continue;
+      const std::size_t rk = g.right(k), dk = g.down(k);
+      if ((c.links[k] & kLinkRight) && rk != Grid::npos && inlier[rk])
+        uf.unite(k, static_cast<std::uint32_t>(rk));
+      if ((c.links[k] & kLinkDown) && dk != Grid::npos && inlier[dk])
+        uf.unite(k, static_cast<std::uint32_t>(dk));
+    }
+    std::uint32_t largest = 0, largest_size = 0;
+    for (const std::uint32_t k : candidates)
+      if (inlier[k] && uf.find(k) == k && uf.size_of_root(k) > largest_size) {
+        largest = k;
+        largest_size = uf.size_of_root(k);
+      }
+    // The parts that count: the largest, and others big enough and not a thin strip (σ across
+    // ≥ the tolerance) — a strip is where the plane merely crosses another surface.
+    std::vector<PlaneAccumulator> parts;
+    std::vector<std::int32_t> part_of(n, -1);
+    for (const std::uint32_t k : candidates) {
+      if (!inlier[k]) continue;
+      const std::uint32_t root = uf.find(k);
+      if (part_of[root] < 0) {
+        part_of[root] = static_cast<std::int32_t>(parts.size());
+        parts.emplace_back();
+      }
+      parts[static_cast<std::size_t>(part_of[root])].add(c.point(k));
+    }
+    auto kept = [&](std::uint32_t k) {
+      const std::uint32_t root = uf.find(k);
+      const PlaneAccumulator& part = parts[static_cast<std::size_t>(part_of[root])];
+      return root == largest || (part.count() >= min_piece && part.in_plane_sigma_m()[1] >= tol);
+    };
+    std::vector<Eigen::Vector3d> kept_points;
+    for (const std::uint32_t k : candidates)
+      if (inlier[k] && kept(k)) kept_points.push_back(c.point(k));
+    // Its extent over every kept part: an object before a wall cuts the wall in two.
+    const Eigen::Vector2d extent = robust_extent_m(kept_points);
+    const bool environment = largest_size >= min_piece && extent[0] >= o.env_min_extent_m;
+    const auto id = static_cast<std::int32_t>(planes.size());
+    for (const std::uint32_t k : candidates) {
+      if (!inlier[k]) continue;
+      if (kept(k)) {
+        if (environment)
+          env[k] = id;
+        else
+          tried[k] = 1;  // an object's plane: look elsewhere next time
+      }
+      inlier[k] = 0;
+    }
+    if (!environment) continue;
+    planes.push_back({best.n, best.d, extent});
+  }
+  return planes;
+}
+
+}  // namespace helix::process::detail

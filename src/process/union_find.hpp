@@ -1,0 +1,39 @@
+#pragma once
+/// Disjoint sets over grid indices (path halving, union by size): connected components over an
+/// organized grid need no neighbour search, only the links between neighbouring cells.
+
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+namespace helix::process {
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n), size_(n, 1) {
+    std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+  }
+  std::uint32_t find(std::uint32_t a) {
+    while (parent_[a] != a) {
+      parent_[a] = parent_[parent_[a]];
+      a = parent_[a];
+    }
+    return a;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (size_[a] < size_[b]) std::swap(a, b);
+    parent_[b] = a;
+    size_[a] += size_[b];
+  }
+  /// Size of the set whose root is `root`.
+  std::uint32_t size_of_root(std::uint32_t root) const { return size_[root]; }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> size_;
+};
+
+}  // namespace helix::process
