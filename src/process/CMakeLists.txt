@@ -4,7 +4,12 @@ helix_library(process
     report.cpp
     resolution.cpp
     noise.cpp
+    plane_fit.cpp
+    breakpoints.cpp
+    segment_options.cpp
+    environment.cpp
+    segment.cpp
     pipeline.cpp
     pipeline_report.cpp
-  PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json
+  PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
 )
