@@ -22,3 +22,23 @@ helix_bench(bench_thesis_text SOURCES bench_thesis_text.cpp LIBS helix_io)
 helix_bench(bench_real_readers SOURCES bench_real_readers.cpp LIBS helix_io)
 helix_bench(bench_raycast SOURCES bench_raycast.cpp LIBS helix_scene)
 helix_bench(bench_sim SOURCES bench_sim.cpp LIBS helix_sim helix_scene)
+helix_bench(bench_triangulate SOURCES bench_triangulate.cpp LIBS helix_process TBB::tbb)
+
+# Peer benchmark (issue 4): the same triangulation against PCL's OrganizedFastMesh. Off by
+# default (a peer is optional); `make bench-peers` installs libpcl-dev, configures with
+# -DHELIX_BENCH_PEERS=ON and runs it. Built only when PCL is found.
+option(HELIX_BENCH_PEERS "Build the peer benchmarks against PCL when it is installed" OFF)
+if(HELIX_BENCH_PEERS)
+  # Debian's VTK 9.1 config (pulled in by PCL's) names MPI::MPI_C without finding MPI itself.
+  enable_language(C)
+  find_package(MPI QUIET COMPONENTS C)
+  find_package(PCL 1.10 QUIET COMPONENTS common surface)
+  if(PCL_FOUND)
+    helix_bench(bench_triangulate_pcl SOURCES bench_triangulate.cpp
+      LIBS helix_process TBB::tbb ${PCL_LIBRARIES})
+    target_include_directories(bench_triangulate_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_compile_definitions(bench_triangulate_pcl PRIVATE HELIX_BENCH_PCL)
+  else()
+    message(STATUS "HELIX_BENCH_PEERS: PCL not found, bench_triangulate_pcl not built")
+  endif()
+endif()

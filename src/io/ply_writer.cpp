@@ -22,6 +22,16 @@ std::string ply_header(const PointCloud& cloud, const PlyWriteOptions& options) 
     h += "element face " + std::to_string(cloud.faces.size()) + "\n";
     h += "property list uchar int vertex_indices\n";
   }
+  // Sharp edges and corners (docs/formats.md): the PLY description's own `edge` element, and a
+  // `corner` element of vertex indices; viewers that do not know them skip them.
+  if (!cloud.edges.empty()) {
+    h += "element edge " + std::to_string(cloud.edges.size()) + "\n";
+    h += "property int vertex1\nproperty int vertex2\n";
+  }
+  if (!cloud.corners.empty()) {
+    h += "element corner " + std::to_string(cloud.corners.size()) + "\n";
+    h += "property int vertex_index\n";
+  }
   h += "end_header\n";
   return h;
 }
@@ -57,6 +67,18 @@ void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions
       buf += '\n';
       sink.maybe_flush();
     }
+    for (const auto& e : cloud.edges) {
+      text::append_integer(buf, e[0]);
+      buf += ' ';
+      text::append_integer(buf, e[1]);
+      buf += '\n';
+      sink.maybe_flush();
+    }
+    for (const std::uint32_t v : cloud.corners) {
+      text::append_integer(buf, v);
+      buf += '\n';
+      sink.maybe_flush();
+    }
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       for (const float c : cloud.positions_m[i]) bin::append_le(buf, c);
@@ -70,6 +92,14 @@ void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions
     for (const auto& f : cloud.faces) {
       bin::append_le(buf, std::uint8_t{3});
       for (const std::uint32_t v : f) bin::append_le(buf, static_cast<std::int32_t>(v));
+      sink.maybe_flush();
+    }
+    for (const auto& e : cloud.edges) {
+      for (const std::uint32_t v : e) bin::append_le(buf, static_cast<std::int32_t>(v));
+      sink.maybe_flush();
+    }
+    for (const std::uint32_t v : cloud.corners) {
+      bin::append_le(buf, static_cast<std::int32_t>(v));
       sink.maybe_flush();
     }
   }

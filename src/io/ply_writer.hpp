@@ -1,6 +1,7 @@
 #pragma once
 /// PLY writer: binary little-endian by default, ASCII on request; vertices x y z (float, m),
-/// amplitude, noisy (uchar), segment, tour, count (int) and faces as `list uchar int`.
+/// amplitude, noisy (uchar), segment, tour, count (int), faces as `list uchar int`, sharp edges
+/// (`edge`: int vertex1, vertex2) and corners (`corner`: int vertex_index).
 
 #include <ostream>
 #include <string>
@@ -13,8 +14,8 @@ struct PlyWriteOptions {
   bool ascii = false;  ///< `format ascii 1.0` instead of binary_little_endian
 };
 
-/// The header exactly as written (ends with "end_header\n"); the face element is present only
-/// when the cloud has faces.
+/// The header exactly as written (ends with "end_header\n"); the face, edge (sharp edges) and
+/// corner elements are present only when the cloud has them.
 std::string ply_header(const PointCloud& cloud, const PlyWriteOptions& options = {});
 
 /// Throws Error::usage for an inconsistent cloud (see validate), Error::device when writing fails.

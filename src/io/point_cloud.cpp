@@ -41,6 +41,14 @@ void validate(const PointCloud& cloud, const std::string& where) {
                                       "-1");
     }
   }
+  auto check_index = [&](std::uint32_t v, const char* what, std::size_t i) {
+    if (v >= n)
+      throw Error::usage(where, std::string(what) + " " + std::to_string(i) + " has vertex index " +
+                                    std::to_string(v) + " outside 0.." + std::to_string(n) + "-1");
+  };
+  for (std::size_t e = 0; e < cloud.edges.size(); ++e)
+    for (const std::uint32_t v : cloud.edges[e]) check_index(v, "edge", e);
+  for (std::size_t c = 0; c < cloud.corners.size(); ++c) check_index(cloud.corners[c], "corner", c);
 }
 
 namespace {
@@ -115,6 +123,8 @@ PointCloud cloud_from_grid(const Grid& grid, const Mesh* mesh) {
     add_cell(mesh->vertices_m[v], cell);
   }
   cloud.faces = mesh->triangles;
+  cloud.edges = mesh->sharp_edges;
+  cloud.corners = mesh->corners;
   validate(cloud, "mesh");
   return cloud;
 }

@@ -4,5 +4,9 @@ helix_library(process
     report.cpp
     resolution.cpp
     noise.cpp
-  PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json
+    triangulate.cpp
+    sharp_edges.cpp
+    line_fit.cpp
+  PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE_DEPS TBB::tbb
 )

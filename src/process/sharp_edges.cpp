@@ -1,0 +1,93 @@
+#include "process/sharp_edges.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace helix::process {
+
+namespace {
+
+Eigen::Vector3d position(const Mesh& m, std::uint32_t v) {
+  const auto& p = m.vertices_m[v];
+  return {p[0], p[1], p[2]};
+}
+
+}  // namespace
+
+SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad) {
+  if (!(angle_rad > 0 && angle_rad < std::numbers::pi))
+    throw Error::usage("sharp edges",
+                       "angle " + std::to_string(angle_rad) + " rad, expected one in (0, π)");
+  const std::size_t nv = mesh.vertex_count(), nt = mesh.triangle_count();
+  for (const auto& t : mesh.triangles)
+    for (const std::uint32_t v : t)
+      if (v >= nv)
+        throw Error::usage("sharp edges", "triangle vertex " + std::to_string(v) + " of only " +
+                                              std::to_string(nv) + " vertices");
+
+  // Unit normals; zero for a degenerate triangle.
+  std::vector<Eigen::Vector3d> normal(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Eigen::Vector3d a = position(mesh, tri[0]);
+    const Eigen::Vector3d n = (position(mesh, tri[1]) - a).cross(position(mesh, tri[2]) - a);
+    const double len = n.norm();
+    normal[t] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+  }
+
+  // Vertex → triangles (counting sort: compressed rows).
+  std::vector<std::uint32_t> first(nv + 1, 0), tris(3 * nt);
+  for (const auto& t : mesh.triangles)
+    for (const std::uint32_t v : t) ++first[v + 1];
+  for (std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  {
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (const std::uint32_t v : mesh.triangles[t])
+        tris[fill[v]++] = static_cast<std::uint32_t>(t);
+  }
+
+  // Each edge (a, b) of triangle t against every later triangle around a that also holds b.
+  const double cos_limit = std::cos(angle_rad);
+  SharpFeatures f;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (normal[t].isZero()) continue;
+    const auto& tri = mesh.triangles[t];
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = tri[static_cast<std::size_t>(e)];
+      const std::uint32_t b = tri[static_cast<std::size_t>((e + 1) % 3)];
+      for (std::uint32_t q = first[a]; q < first[a + 1]; ++q) {
+        const std::uint32_t u = tris[q];
+        if (u <= t || normal[u].isZero()) continue;
+        const auto& other = mesh.triangles[u];
+        if (other[0] != b && other[1] != b && other[2] != b) continue;
+        if (normal[t].dot(normal[u]) < cos_limit)
+          f.edges.push_back({std::min(a, b), std::max(a, b)});
+      }
+    }
+  }
+  std::sort(f.edges.begin(), f.edges.end());
+  f.edges.erase(std::unique(f.edges.begin(), f.edges.end()), f.edges.end());
+
+  std::vector<std::uint8_t> degree(nv, 0);
+  for (const auto& e : f.edges)
+    for (const std::uint32_t v : e)
+      if (degree[v] < 255) ++degree[v];
+  for (std::size_t v = 0; v < nv; ++v)
+    if (degree[v] >= 3) f.corners.push_back(static_cast<std::uint32_t>(v));
+  return f;
+}
+
+void mark_sharp_features(Mesh& mesh, double angle_rad) {
+  SharpFeatures f = find_sharp_features(mesh, angle_rad);
+  mesh.sharp_edges = std::move(f.edges);
+  mesh.corners = std::move(f.corners);
+}
+
+}  // namespace helix::process

@@ -1,0 +1,29 @@
+#pragma once
+/// Sharp edges and corners of a mesh (SPEC §4, beyond the thesis): an edge is sharp when the
+/// normals of its two triangles differ by more than an angle (0.5 rad), a corner is a vertex where
+/// three or more sharp edges meet.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh.hpp"
+
+namespace helix::process {
+
+struct SharpFeatures {
+  std::vector<std::array<std::uint32_t, 2>> edges;  ///< vertex pairs, first < second, sorted
+  std::vector<std::uint32_t> corners;               ///< sorted vertex indices
+};
+
+/// Compares the normals of every two triangles sharing an edge, in one pass over a vertex →
+/// triangle index (no search). Assumes consistent winding (triangulate's: counter-clockwise seen
+/// from the sensor); degenerate triangles have no normal and make no sharp edge. Throws
+/// Error::usage for an angle outside (0, π) or a triangle index outside the vertices.
+SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad = 0.5);
+
+/// find_sharp_features stored in mesh.sharp_edges and mesh.corners (written to PLY as the
+/// `edge` and `corner` elements, docs/formats.md).
+void mark_sharp_features(Mesh& mesh, double angle_rad = 0.5);
+
+}  // namespace helix::process
