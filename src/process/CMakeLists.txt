@@ -9,7 +9,11 @@ helix_library(process
     segment_options.cpp
     environment.cpp
     segment.cpp
+    triangulate.cpp
+    sharp_edges.cpp
+    line_fit.cpp
     pipeline.cpp
     pipeline_report.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE_DEPS TBB::tbb
 )
