@@ -21,6 +21,8 @@ helix_library(web
     routes_plan.cpp
     routes_acquisition.cpp
     acquisition_session.cpp
+    scan_processing.cpp
+    routes_process.cpp
     server.cpp
   PUBLIC_DEPS helix_process helix_acquire helix_io helix_core PkgConfig::HTTPLIB
               nlohmann_json::nlohmann_json fmt::fmt Threads::Threads

@@ -267,6 +267,11 @@ void AcquisitionSession::shutdown() {
   if (watcher.joinable()) watcher.join();  // it stops the acquisition and finalises the file
 }
 
+bool AcquisitionSession::is_recording(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  return run_ && !run_->ended && run_->scan == id;
+}
+
 bool AcquisitionSession::shutting_down() const {
   std::lock_guard lock(mutex_);
   return shutting_down_;

@@ -54,6 +54,9 @@ class AcquisitionSession {
   LiveSnapshot wait_for_change(std::uint64_t seen_run, std::uint64_t seen_version,
                                int timeout_ms) const;
 
+  /// True while scan `id` is being recorded.
+  bool is_recording(const std::string& id) const;
+
   /// Stops a running acquisition (the recording is finalised) and joins its threads.
   void shutdown();
   bool shutting_down() const;

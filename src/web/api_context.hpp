@@ -8,6 +8,7 @@
 #include "web/acquisition_session.hpp"
 #include "web/data_dir.hpp"
 #include "web/device_session.hpp"
+#include "web/scan_processing.hpp"
 #include "web/scan_store.hpp"
 #include "web/server.hpp"
 
@@ -24,13 +25,15 @@ struct ApiContext {
         data(options.data_dir),
         scans(data),
         device(data),
-        acquisition(device, scans, data) {}
+        acquisition(device, scans, data),
+        processing(scans) {}
 
   ServerOptions options;
   DataDir data;
   ScanStore scans;
   DeviceSession device;
   AcquisitionSession acquisition;
+  ScanProcessing processing;
   std::function<void()> request_exit;  ///< POST /api/exit: stop after the reply is sent
   std::atomic<bool> stopping{false};   ///< the server is shutting down: streams end
   std::atomic<int> event_streams{0};   ///< open /api/acquisition/events connections
@@ -42,6 +45,7 @@ void add_device_routes(httplib::Server& http, ApiContext& ctx);
 void add_scan_routes(httplib::Server& http, ApiContext& ctx);
 void add_plan_routes(httplib::Server& http, ApiContext& ctx);
 void add_acquisition_routes(httplib::Server& http, ApiContext& ctx);
+void add_process_routes(httplib::Server& http, ApiContext& ctx);
 
 /// Sends the file at `path` (streamed, not read into memory), as an attachment named
 /// `download_name` when that is not empty. 404 when it is not a regular file.

@@ -1,6 +1,7 @@
 /// GET /api/scans, /api/scans/{id}, its report and its files (docs/api.md "Scans").
 
 #include <fstream>
+#include <set>
 
 #include "io/file_util.hpp"
 #include "web/api_context.hpp"
@@ -33,8 +34,18 @@ void add_scan_routes(httplib::Server& http, ApiContext& ctx) {
            json_handler([&ctx](const httplib::Request& req, httplib::Response&) {
              const std::string id = path_match(req, 1);
              const auto dir = ctx.scans.folder(id);
+             nlohmann::json files = ctx.scans.files(id);
+             // Exports not written yet are listed too: the first download writes them.
+             std::set<std::string> have;
+             for (const auto& f : files) have.insert(f["name"].get<std::string>());
+             for (const auto& name : ctx.processing.available_exports(id))
+               if (!have.count(name))
+                 files.push_back({{"name", name},
+                                  {"size_bytes", nullptr},
+                                  {"url", "/api/scans/" + id + "/files/" + name}});
              return nlohmann::json{{"id", id},
-                                   {"files", ctx.scans.files(id)},
+                                   {"files", files},
+                                   {"in_progress", ctx.acquisition.is_recording(id)},
                                    {"summary", read_json_or_null(dir / kSummaryName)},
                                    {"report", read_json_or_null(dir / kReportName)}};
            }));
@@ -54,7 +65,9 @@ void add_scan_routes(httplib::Server& http, ApiContext& ctx) {
            json_handler([&ctx](const httplib::Request& req, httplib::Response& res) {
              const std::string id = path_match(req, 1);
              const std::string name = path_match(req, 2);
-             send_file(res, ctx.scans.file(id, name), name);
+             const auto path = ctx.scans.file(id, name);  // 403 for a bad name
+             if (!ctx.acquisition.is_recording(id)) ctx.processing.ensure_export(id, name);
+             send_file(res, path, name);
              return nlohmann::json();
            }));
 }

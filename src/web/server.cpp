@@ -118,6 +118,7 @@ Server::Server(ServerOptions options) {
   add_scan_routes(s.http, ctx);
   add_plan_routes(s.http, ctx);
   add_acquisition_routes(s.http, ctx);
+  add_process_routes(s.http, ctx);
 
   // The built front end; a missing build only means there is no page, the API still works.
   std::error_code ec;

@@ -2,3 +2,4 @@
 helix_test(test_web_security SOURCES test_web_security.cpp LIBS helix_web)
 helix_test(test_web_geometry SOURCES test_web_geometry.cpp LIBS helix_web)
 helix_test(test_web_acquire SOURCES test_web_acquire.cpp LIBS helix_web)
+helix_test(test_web_process SOURCES test_web_process.cpp LIBS helix_web)

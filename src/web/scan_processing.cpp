@@ -1,0 +1,290 @@
+#include "web/scan_processing.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/cloud_writer.hpp"
+#include "io/file_util.hpp"
+#include "io/obj_writer.hpp"
+#include "io/ply_writer.hpp"
+#include "io/point_cloud.hpp"
+#include "io/preprocessed_text.hpp"
+#include "io/raw_scan.hpp"
+#include "io/thesis_text.hpp"
+#include "process/pipeline_report.hpp"
+#include "process/report.hpp"
+#include "web/geometry_bin.hpp"
+#include "web/http_error.hpp"
+#include "web/pipeline_json.hpp"
+
+namespace helix::web {
+
+namespace fs = std::filesystem;
+using process::Stage;
+
+/// A processed scan: the preprocessed grid (the stages add their channels to it), what they
+/// found, and the report. Its mutex serialises re-meshing with readers of the grid.
+struct ScanProcessing::Kept {
+  std::mutex mutex;
+  process::ReportInput input;
+  RigProfile rig;
+  process::PreprocessResult pre;
+  process::StageTimes read_times;
+  process::PipelineOptions options;
+  process::PipelineResult result;
+  nlohmann::ordered_json report;
+};
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// Busy marker of one scan, released however the processing ends.
+class BusyGuard {
+ public:
+  BusyGuard(std::mutex& m, std::set<std::string>& busy, std::string id)
+      : m_(m), busy_(busy), id_(std::move(id)) {
+    std::lock_guard lock(m_);
+    if (!busy_.insert(id_).second)
+      throw HttpError::conflict("scan", "scan '" + id_ + "' is being processed already");
+  }
+  ~BusyGuard() {
+    std::lock_guard lock(m_);
+    busy_.erase(id_);
+  }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  std::mutex& m_;
+  std::set<std::string>& busy_;
+  std::string id_;
+};
+
+// The exports written on first request: name → what they need.
+enum class Needs { recording, processed };
+struct ExportSpec {
+  const char* name;
+  Needs needs;
+};
+constexpr ExportSpec kExports[] = {
+    {"recording.txt", Needs::recording},   {"points-ascii.ply", Needs::processed},
+    {"points.obj", Needs::processed},      {"points.pcd", Needs::processed},
+    {"points.xyz", Needs::processed},      {"points.csv", Needs::processed},
+    {"mesh.obj", Needs::processed},        {"preprocessed.txt", Needs::processed},
+};
+
+void write_report(const fs::path& path, const nlohmann::ordered_json& report) {
+  io::write_file_atomically(path.string(),
+                            [&](std::ostream& out) { out << report.dump(2) << '\n'; });
+}
+
+}  // namespace
+
+process::PipelineOptions pipeline_from_json(const nlohmann::json& body,
+                                            process::PipelineOptions o) {
+  auto part = [&](const char* key, const auto& table, auto& into) {
+    if (auto it = body.find(key); it != body.end() && !it->is_null())
+      table.apply_json(into, *it, key);
+  };
+  part("preprocess", process::PreprocessOptions::params(), o.preprocess);
+  part("noise", process::NoiseOptions::params(), o.noise);
+  part("segment", process::SegmentOptions::params(), o.segment);
+  part("triangulate", process::TriangulateOptions::params(), o.triangulate);
+  part("sharp_features", process::SharpFeatureOptions::params(), o.sharp_features);
+  if (auto it = body.find("line_fit"); it != body.end() && !it->is_null()) {
+    bool on = false;
+    if (it->is_boolean()) {
+      on = it->get<bool>();
+    } else {
+      process::LineFitOptions::params().apply_json(o.line_fit, *it, "line_fit");
+      on = true;
+    }
+    o.stages = process::PipelineOptions::default_stages(on);
+  }
+  for (auto it = body.begin(); it != body.end(); ++it) {
+    static const std::set<std::string> known = {"preprocess",  "noise",          "segment",
+                                                "triangulate", "sharp_features", "line_fit"};
+    if (!known.count(it.key()))
+      throw Error::usage(it.key(), "unknown part '" + it.key() +
+                                       "' (preprocess, noise, segment, triangulate, "
+                                       "sharp_features, line_fit)");
+  }
+  process::validate(o, "process");
+  return o;
+}
+
+std::shared_ptr<ScanProcessing::Kept> ScanProcessing::kept(const std::string& id) {
+  scans_.folder(id);  // 400/404 for a bad or missing scan
+  std::lock_guard lock(mutex_);
+  auto it = kept_.find(id);
+  if (it == kept_.end())
+    throw HttpError::conflict("scan", "scan '" + id +
+                                          "' has not been processed since the server started "
+                                          "(POST /api/scans/" + id + "/process)");
+  return it->second;
+}
+
+void ScanProcessing::write_outputs(const std::string& id, Kept& k) {
+  const Grid& grid = k.pre.grid;
+  nlohmann::ordered_json outputs;
+  outputs["report"] = kReportName;
+  io::write_cloud(scans_.file(id, "points.ply").string(), io::cloud_from_grid(grid));
+  outputs["points"] = "points.ply";
+  std::error_code ec;
+  if (k.result.mesh) {
+    io::write_ply(scans_.file(id, "mesh.ply").string(), io::cloud_from_grid(grid, &*k.result.mesh));
+    outputs["mesh"] = "mesh.ply";
+  }
+  fs::remove(scans_.file(id, "mesh.obj"), ec);  // a re-mesh makes the old export stale
+  if (k.result.mesh_linefit) {
+    io::write_ply(scans_.file(id, "mesh-linefit.ply").string(),
+                  io::cloud_from_grid(grid, &*k.result.mesh_linefit));
+    outputs["mesh_linefit"] = "mesh-linefit.ply";
+  } else {
+    fs::remove(scans_.file(id, "mesh-linefit.ply"), ec);
+  }
+  k.report["outputs"] = std::move(outputs);
+  write_report(scans_.file(id, kReportName), k.report);
+}
+
+nlohmann::ordered_json ScanProcessing::process(const std::string& id, const nlohmann::json& body) {
+  const fs::path recording = scans_.file(id, kRecordingName);
+  if (!fs::is_regular_file(recording))
+    throw HttpError::not_found("scan", "scan '" + id + "' has no recording");
+  const process::PipelineOptions options = pipeline_from_json(body);
+  BusyGuard busy(mutex_, busy_, id);
+
+  auto k = std::make_shared<Kept>();
+  auto t = std::chrono::steady_clock::now();
+  io::RawScan raw = io::load_raw_scan(recording.string());
+  k->read_times.emplace_back("read", ms_since(t));
+  t = std::chrono::steady_clock::now();
+  k->pre = process::preprocess(raw.samples, raw.rig, options.preprocess);
+  k->read_times.emplace_back("preprocess", ms_since(t));
+  k->input = {scans_.relative(id, kRecordingName), io::raw_format_name(raw.format),
+              raw.samples.size(), raw.gaps, raw.lost_samples};
+  k->rig = raw.rig;
+  raw = {};  // the samples are points now
+
+  k->options = options;
+  k->result = process::run_pipeline(k->pre.grid, options);
+  k->report = process::make_report(k->input, k->rig, k->pre, k->read_times);
+  process::add_pipeline_sections(k->report, options, k->result);
+  t = std::chrono::steady_clock::now();
+  write_outputs(id, *k);
+  process::add_timing(k->report, {{"write", ms_since(t)}});
+  write_report(scans_.file(id, kReportName), k->report);
+
+  std::lock_guard lock(mutex_);
+  kept_[id] = k;
+  order_.erase(std::remove(order_.begin(), order_.end(), id), order_.end());
+  order_.push_back(id);
+  while (order_.size() > kMaxKept) {
+    kept_.erase(order_.front());
+    order_.erase(order_.begin());
+  }
+  return k->report;
+}
+
+nlohmann::json ScanProcessing::remesh(const std::string& id, const nlohmann::json& body) {
+  std::shared_ptr<Kept> k = kept(id);
+  BusyGuard busy(mutex_, busy_, id);
+  std::lock_guard lock(k->mutex);
+  nlohmann::json part = nlohmann::json::object();
+  if (body.contains("triangulate")) part["triangulate"] = body.at("triangulate");
+  for (auto it = body.begin(); it != body.end(); ++it)
+    if (it.key() != "triangulate")
+      throw Error::usage(it.key(), "a re-mesh takes only 'triangulate' options");
+  const process::PipelineOptions options = pipeline_from_json(part, k->options);
+  // The stages after preprocessing again, on the kept grid: resolutions (and with them the
+  // noise thresholds) follow the stepsize (Eq. 3.26), the triangles follow the constants.
+  k->options = options;
+  k->result = process::run_pipeline(k->pre.grid, options);
+  k->report = process::make_report(k->input, k->rig, k->pre, k->read_times);
+  process::add_pipeline_sections(k->report, options, k->result);
+  const auto t = std::chrono::steady_clock::now();
+  write_outputs(id, *k);
+  process::add_timing(k->report, {{"write", ms_since(t)}});
+  write_report(scans_.file(id, kReportName), k->report);
+  nlohmann::json timing = nlohmann::json::object();
+  for (const auto& [stage, ms] : k->result.timing_ms) timing[stage] = ms;
+  return {{"mesh", k->report.contains("mesh") ? nlohmann::json(k->report["mesh"]) : nullptr},
+          {"timing_ms", timing}};
+}
+
+std::string ScanProcessing::points_bin(const std::string& id) {
+  std::shared_ptr<Kept> k = kept(id);
+  std::lock_guard lock(k->mutex);
+  return encode_points(k->pre.grid);
+}
+
+std::string ScanProcessing::mesh_bin(const std::string& id, bool line_fit) {
+  std::shared_ptr<Kept> k = kept(id);
+  std::lock_guard lock(k->mutex);
+  const std::optional<Mesh>& mesh = line_fit ? k->result.mesh_linefit : k->result.mesh;
+  if (!mesh)
+    throw HttpError::not_found("mesh", line_fit ? "the scan was processed without line_fit"
+                                                : "the scan was processed without triangulation");
+  return encode_mesh(*mesh, k->pre.grid, k->options.triangulate.stepsize);
+}
+
+std::vector<std::string> ScanProcessing::available_exports(const std::string& id) {
+  std::vector<std::string> names;
+  const bool recorded = fs::is_regular_file(scans_.file(id, kRecordingName));
+  bool processed = false;
+  {
+    std::lock_guard lock(mutex_);
+    processed = kept_.count(id) > 0;
+  }
+  for (const auto& e : kExports)
+    if (e.needs == Needs::recording ? recorded : processed) names.emplace_back(e.name);
+  return names;
+}
+
+bool ScanProcessing::ensure_export(const std::string& id, const std::string& name) {
+  const ExportSpec* spec = nullptr;
+  for (const auto& e : kExports)
+    if (name == e.name) spec = &e;
+  if (!spec) return false;
+  const fs::path out = scans_.file(id, name);
+  if (fs::is_regular_file(out)) return true;
+  if (spec->needs == Needs::recording) {
+    const fs::path recording = scans_.file(id, kRecordingName);
+    if (!fs::is_regular_file(recording)) return false;
+    const io::RawScan raw = io::load_raw_scan(recording.string());
+    io::write_file_atomically(out.string(), [&](std::ostream& o) {
+      io::write_thesis_text(o, raw.samples, /*with_temperature=*/true, /*header=*/true,
+                            out.string());
+    });
+    return true;
+  }
+  std::shared_ptr<Kept> k;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = kept_.find(id);
+    if (it == kept_.end()) return false;
+    k = it->second;
+  }
+  std::lock_guard lock(k->mutex);
+  const Grid& grid = k->pre.grid;
+  const std::string path = out.string();
+  if (name == "points-ascii.ply") {
+    io::write_cloud(path, io::CloudFormat::ply, io::cloud_from_grid(grid), {/*ascii=*/true});
+  } else if (name == "preprocessed.txt") {
+    io::write_preprocessed_text(path, grid);
+  } else if (name == "mesh.obj") {
+    if (!k->result.mesh) return false;
+    io::write_obj(path, io::cloud_from_grid(grid, &*k->result.mesh));
+  } else {
+    io::write_cloud(path, io::cloud_from_grid(grid));  // by extension: obj, pcd, xyz, csv
+  }
+  return true;
+}
+
+}  // namespace helix::web
