@@ -26,7 +26,7 @@ constexpr std::uint64_t kSamples = 4'000'000;  // 80 s of the sensor's 50 000 sa
 /// Hands out copies of one pre-made block until `total` samples are out.
 class BlockDevice final : public Device {
  public:
-  BlockDevice(std::uint64_t total, std::size_t block) : total_(total), block_(block) {
+  BlockDevice(std::uint64_t total, std::size_t block) : total_(total) {
     for (std::size_t i = 0; i < block; ++i) {
       Sample s;
       s.range_m = 1.0 + 0.001 * static_cast<double>(i);
@@ -108,23 +108,42 @@ void BM_AcquireVsWrite(benchmark::State& state) {
   o.wait_for_room = true;   // as fast as possible: zero loss by back-pressure
   o.sync_on_close = false;  // page cache only, like the baseline
   double engine_s = 0, write_s = 0;
-  for (auto _ : state) {
+  std::uint64_t bytes = 0;
+  bool engine_first = true;
+  {
+    // Untimed: the recording's size, which the plain write() then matches.
     BlockDevice dev(kSamples, static_cast<std::size_t>(state.range(1)));
     acquire::Acquisition acq(dev, p, o);
-    const auto t0 = Clock::now();
     acq.start();
-    const nlohmann::json s = acq.wait();
-    engine_s += seconds(t0, Clock::now());
-    if (s["written"].get<std::uint64_t>() != kSamples || s["dropped"].get<std::uint64_t>() != 0) {
-      state.SkipWithError("samples were lost");
+    bytes = acq.wait()["bytes"].get<std::uint64_t>();
+  }
+  for (auto _ : state) {
+    // Alternate which runs first, and start each on a fresh file: the page cache's writeback of
+    // the previous run then burdens both alike.
+    auto run_engine = [&] {
+      std::filesystem::remove(path);
+      BlockDevice dev(kSamples, static_cast<std::size_t>(state.range(1)));
+      acquire::Acquisition acq(dev, p, o);
+      const auto t0 = Clock::now();
+      acq.start();
+      const nlohmann::json s = acq.wait();
+      engine_s += seconds(t0, Clock::now());
+      bytes = s["bytes"].get<std::uint64_t>();
+      return s["written"].get<std::uint64_t>() == kSamples &&
+             s["dropped"].get<std::uint64_t>() == 0;
+    };
+    auto run_write = [&] {
+      std::filesystem::remove(path);
+      const double w = plain_write_s(path, bytes);
+      write_s += w;
+      return w >= 0;
+    };
+    const bool ok = engine_first ? run_engine() && run_write() : run_write() && run_engine();
+    if (!ok) {
+      state.SkipWithError("samples were lost or the plain write failed");
       return;
     }
-    const double w = plain_write_s(path, s["bytes"].get<std::uint64_t>());
-    if (w < 0) {
-      state.SkipWithError("plain write failed");
-      return;
-    }
-    write_s += w;
+    engine_first = !engine_first;
   }
   const double n = static_cast<double>(state.iterations()) * static_cast<double>(kSamples);
   state.counters["engine_Msamples_s"] = n / engine_s / 1e6;

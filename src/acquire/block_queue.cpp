@@ -41,7 +41,14 @@ std::uint64_t BlockQueue::push(SampleBlock&& block) {
     // larger than the whole buffer goes in as pieces of the buffer's size.
     for (std::uint64_t done = 0; done < n;) {
       const std::uint64_t piece = std::min(n - done, capacity_);
-      room_.wait(lock, [&] { return aborted_ || capacity_ - stats_.buffered >= piece; });
+      if (capacity_ - stats_.buffered < piece) {
+        // Sleep until half the buffer is free (or the piece fits, if larger): one wake-up per
+        // few blocks instead of one per block, which halves the engine's cost as fast as
+        // possible.
+        room_need_ = std::max(piece, capacity_ / 2);
+        room_.wait(lock, [&] { return aborted_ || capacity_ - stats_.buffered >= room_need_; });
+        room_need_ = 0;
+      }
       if (aborted_) {
         stats_.discarded += n - done;
         return 0;
@@ -103,7 +110,7 @@ void BlockQueue::release(std::uint64_t samples, std::vector<Sample>&& spare) {
   stats_.buffered -= std::min(samples, stats_.buffered);
   spare.clear();
   if (spares_.size() < kMaxSpares && spare.capacity() > 0) spares_.push_back(std::move(spare));
-  room_.notify_one();
+  if (room_need_ > 0 && capacity_ - stats_.buffered >= room_need_) room_.notify_one();
 }
 
 std::uint64_t BlockQueue::abort() {

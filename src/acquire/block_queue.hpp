@@ -64,6 +64,7 @@ class BlockQueue {
   std::vector<std::vector<Sample>> spares_;
   std::uint64_t pending_lost_ = 0;  // lost since the last queued sample, not yet in a block
   std::uint64_t next_index_ = 0;    // stream index after the last block pushed
+  std::uint64_t room_need_ = 0;     // free samples the waiting producer needs (0: not waiting)
   bool started_ = false;
   bool closed_ = false;
   bool aborted_ = false;

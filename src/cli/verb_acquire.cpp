@@ -26,12 +26,16 @@ namespace {
 
 volatile std::sig_atomic_t g_interrupted = 0;
 
-extern "C" void on_interrupt(int) {
+extern "C" void on_interrupt(int sig) {
+  if (g_interrupted) {  // the second Ctrl-C: the default action, at once
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
   g_interrupted = 1;
 }
 
 /// SIGINT/SIGTERM set a flag the main thread polls (request_stop is not async-signal-safe).
-/// The handler resets itself, so a second Ctrl-C ends the process at once (the file still reads
+/// A second Ctrl-C ends the process at once (the file still reads
 /// back up to its last complete chunk).
 class InterruptGuard {
  public:
@@ -40,7 +44,7 @@ class InterruptGuard {
     struct sigaction sa {};
     sa.sa_handler = on_interrupt;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
+    sa.sa_flags = 0;
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
     // A file-size limit (ulimit -f) makes write() fail with EFBIG instead of killing the process:

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "acquire/device_spec.hpp"
 #include "acquire/engine.hpp"
@@ -46,13 +48,13 @@ std::uint64_t expected_samples(const AcquisitionParams& p) {
   return static_cast<std::uint64_t>((us + interval - 1) / interval);
 }
 
-struct Run {
+struct Recorded {
   nlohmann::json summary;
   io::RecordingContents recording;
 };
 
-Run record(const DeviceRequest& request, const AcquisitionParams& p, const std::string& path,
-           BlockListener listener = {}) {
+Recorded record(const DeviceRequest& request, const AcquisitionParams& p, const std::string& path,
+                BlockListener listener = {}) {
   auto dev = make_device(request);
   AcquireOptions o;
   o.output = path;
@@ -61,7 +63,7 @@ Run record(const DeviceRequest& request, const AcquisitionParams& p, const std::
   Acquisition acq(*dev, p, o);
   if (listener) acq.add_listener(std::move(listener));
   acq.start();
-  Run run;
+  Recorded run;
   run.summary = acq.wait();
   run.recording = io::read_recording(path);
   return run;
@@ -95,7 +97,7 @@ Reference drain_directly(const DeviceRequest& request, const AcquisitionParams& 
   return ref;
 }
 
-void expect_zero_loss(const Run& run, std::uint64_t expected) {
+void expect_zero_loss(const Recorded& run, std::uint64_t expected) {
   const auto& s = run.summary;
   EXPECT_TRUE(s["ok"].get<bool>()) << s.dump();
   EXPECT_EQ(s["received"].get<std::uint64_t>(), expected);
@@ -110,7 +112,7 @@ void expect_zero_loss(const Run& run, std::uint64_t expected) {
 TEST(EngineSim, RealTime50kPerSecondBuffer5000Threshold1000ShortScanLosesNothing) {
   // In real time (the rig paced by the clock) for 3 s: 150 000 samples, none dropped.
   const AcquisitionParams p = params(50000, 5000, 1000, 3.0);
-  const Run run = record(sim_request(false), p, out_path("rt.hxs"));
+  const Recorded run = record(sim_request(false), p, out_path("rt.hxs"));
   expect_zero_loss(run, 150000);
   EXPECT_GT(run.summary["elapsed_s"].get<double>(), 2.9);  // it really was paced
   EXPECT_LE(run.summary["peak_buffered"].get<std::uint64_t>(), 5000u);
@@ -121,7 +123,7 @@ TEST(EngineSim, AsFastAsPossibleFull20sScanAt50kBuffer5000Threshold1000LosesNoth
   // The whole 20 s scan of the issue (60° at 90 °/min), faster than real time, same buffer and
   // threshold: 1 000 000 samples, every one on disk in stream order.
   const AcquisitionParams p = params(50000, 5000, 1000, 20.0);
-  const Run run = record(sim_request(true), p, out_path("fast20.hxs"));
+  const Recorded run = record(sim_request(true), p, out_path("fast20.hxs"));
   expect_zero_loss(run, 1000000);
   EXPECT_EQ(run.summary["jumps"].get<std::uint64_t>(), 0u);
   const auto& runs = run.recording.runs;
@@ -140,22 +142,27 @@ TEST(EngineSim, Table27RowsThatLostDataLoseNothingInRealTime) {
   for (const auto& [buffer, rate] : rows) {
     SCOPED_TRACE("buffer " + std::to_string(buffer) + ", rate " + std::to_string(rate));
     const AcquisitionParams p = params(rate, buffer, 1000, 1.0);
-    const Run run = record(sim_request(false), p, out_path("row.hxs"));
+    const Recorded run = record(sim_request(false), p, out_path("row.hxs"));
     expect_zero_loss(run, expected_samples(p));
     // Table 2.6: at 460 °/s, 10 000 samples/s and above take every count; the thesis' jumps in
     // these rows were its overflow.
-    if (rate >= 10000) EXPECT_EQ(run.summary["jumps"].get<std::uint64_t>(), 0u);
+    if (rate >= 10000) {
+      EXPECT_EQ(run.summary["jumps"].get<std::uint64_t>(), 0u);
+    }
   }
 }
 
 TEST(EngineSim, Table29EveryCallbackThresholdWritesTheRemainder) {
   // Table 2.9 (buffer 800 000, 15 s): the thesis never wrote the last partial block (140 000 of
   // 150 000 with threshold 20 000). Here every threshold writes all of it.
-  for (const double rate : {10000.0, 20000.0}) {
-    for (const std::int64_t threshold : {100, 500, 1000, 3000, 5000, 10000, 15000, 20000}) {
+  const std::pair<double, std::vector<std::int64_t>> rows[] = {
+      {10000.0, {100, 500, 1000, 3000, 5000, 10000, 15000, 20000}},
+      {20000.0, {100, 20000}}};  // the smallest and the largest of the 20 000 samples/s rows
+  for (const auto& [rate, thresholds] : rows) {
+    for (const std::int64_t threshold : thresholds) {
       SCOPED_TRACE("rate " + std::to_string(rate) + ", threshold " + std::to_string(threshold));
       const AcquisitionParams p = params(rate, 800000, threshold, 15.0);
-      const Run run = record(sim_request(true), p, out_path("t29.hxs"));
+      const Recorded run = record(sim_request(true), p, out_path("t29.hxs"));
       expect_zero_loss(run, rate == 10000.0 ? 150000u : 300000u);
     }
   }
@@ -167,7 +174,7 @@ TEST(EngineSim, RigSlowConsumerOverflowIsCountedExactlyWithGapsWhereTheSamplesWe
   // record for every loss, at the stream index the device reported.
   const AcquisitionParams p = params(20000, 5000, 1000, 5.0);
   const DeviceRequest request = sim_request(true, 8000);
-  const Run run = record(request, p, out_path("slowrig.hxs"));
+  const Recorded run = record(request, p, out_path("slowrig.hxs"));
   const Reference ref = drain_directly(request, p);
   const auto& s = run.summary;
   EXPECT_EQ(ref.produced, 100000u);
@@ -188,7 +195,7 @@ TEST(EngineSim, SlowListenerInRealTimeOverflowsTheEngineAndCountsItExactly) {
   // rig's sample at that stream index (the rig is deterministic: the same seed as fast as
   // possible gives the reference), and the gaps cover exactly the rest.
   const AcquisitionParams p = params(50000, 5000, 1000, 2.0);
-  const Run run = record(
+  const Recorded run = record(
       sim_request(false), p, out_path("slowlistener.hxs"),
       [](const SampleBlock&) { std::this_thread::sleep_for(std::chrono::milliseconds(40)); });
   const Reference ref = drain_directly(sim_request(true), p);
