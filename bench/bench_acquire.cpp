@@ -96,8 +96,15 @@ double plain_write_s(const std::string& path, std::uint64_t bytes) {
 }
 
 /// Arg 0: buffer size, arg 1: callback threshold (samples).
-void BM_AcquireVsWrite(benchmark::State& state) {
-  const std::string path = (std::filesystem::temp_directory_path() / "bench_acquire.hxs").string();
+void BM_AcquireVsWrite(benchmark::State& state, const char* where) {
+  // "tmpfs": /dev/shm, memory only — the engine's own cost against a write() that is a memcpy,
+  // the strict and steady comparison. "disk": the temp folder, where the page cache's writeback
+  // to the shared disk makes both figures swing by 5× from run to run.
+  const std::filesystem::path dir =
+      std::string(where) == "tmpfs" && std::filesystem::exists("/dev/shm")
+          ? std::filesystem::path("/dev/shm")
+          : std::filesystem::temp_directory_path();
+  const std::string path = (dir / "bench_acquire.hxs").string();
   AcquisitionParams p;
   p.sample_rate_hz = 50000;
   p.buffer_size_samples = state.range(0);
@@ -152,9 +159,13 @@ void BM_AcquireVsWrite(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(n));
   std::filesystem::remove(path);
 }
-BENCHMARK(BM_AcquireVsWrite)
+BENCHMARK_CAPTURE(BM_AcquireVsWrite, tmpfs, "tmpfs")
     ->Args({5000, 1000})  // the library's smallest buffer, the default threshold
     ->Args({50000, 10000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_AcquireVsWrite, disk, "disk")
+    ->Args({5000, 1000})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
