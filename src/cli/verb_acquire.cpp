@@ -144,6 +144,13 @@ int run_acquire(AcquireRequest& r) {
     fmt::print("{}\n", describe(summary));
   }
   std::fflush(stdout);
+  if (const auto dropped = summary.at("dropped").get<std::uint64_t>(); dropped > 0)
+    fmt::print(stderr,
+               "helixscan acquire: warning: {} samples were lost ({} in the device's buffer, {} "
+               "in the engine's); {} gap records in the recording mark where\n",
+               dropped, summary.at("device_lost").get<std::uint64_t>(),
+               summary.at("engine_dropped").get<std::uint64_t>(),
+               summary.at("gaps").get<std::uint64_t>());
   if (!summary.at("ok").get<bool>())
     throw Error::device(summary.at("output").get<std::string>(),
                         summary.at("error").is_string() ? summary.at("error").get<std::string>()
