@@ -28,6 +28,7 @@ void add_plan_verb(CLI::App& app, VerbResult& result) {
       "Plan a scan: sampling time, the sample rate the scanner speed needs (speed-ripple model, "
       "Table 2.6), buffer, callback threshold, tours, resolution and warnings");
   add_param_flags(*cmd, a->request.params, AcquisitionParams::params(), "Acquisition");
+  cmd->remove_option(cmd->get_option("--no-filter"));  // filtering does not change a plan
   // The three the plan is made from have no default.
   cmd->get_option("--scanner-speed")->required()->description("azimuth head speed (required)");
   cmd->get_option("--mirror-speed")->required()->description("mirror speed (required)");

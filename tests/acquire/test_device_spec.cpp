@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "acquire/device_spec.hpp"
 #include "core/error.hpp"
 
@@ -34,6 +36,35 @@ TEST(DeviceSpec, SimWithoutSceneAndUnknownSceneAreErrors) {
   EXPECT_THROW(make_device(r), Error);
   r.spec = "sim:no-such-scene";
   EXPECT_THROW(make_device(r), Error);
+}
+
+TEST(DeviceSpec, ReplayOpensRecordingsAndRejectsBadFiles) {
+  DeviceRequest r;
+  r.spec = "replay:";
+  try {
+    make_device(r);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    EXPECT_NE(std::string(e.what()).find("replay:scan.hxs"), std::string::npos);
+  }
+  const std::string junk = ::testing::TempDir() + "device-spec-junk.bin";
+  std::ofstream(junk, std::ios::binary) << "\x01\x02 neither a recording nor text \xff";
+  r.spec = "replay:" + junk;
+  try {
+    make_device(r);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 3);
+  }
+  const std::string text = ::testing::TempDir() + "device-spec.txt";
+  std::ofstream(text) << "812 1 0.0001 31\n815 2 0.0002 30\n";
+  r.spec = "replay:" + text;
+  auto dev = make_device(r);
+  EXPECT_EQ(dev->name(), "replay:" + text);
+  bool listed = false;
+  for (const auto& d : device_drivers()) listed = listed || d.rfind("replay:FILE", 0) == 0;
+  EXPECT_TRUE(listed);
 }
 
 }  // namespace
