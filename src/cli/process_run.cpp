@@ -46,6 +46,10 @@ void each_table(F&& f, O&... o) {
   f("Line fitting (3.35-3.41)", process::LineFitOptions::params(), o.line_fit...);
 }
 
+// The segment table's method flag is --segment itself, which here also takes the method's
+// parameters (METHOD:k=v): not a table flag.
+const std::set<std::string> kOwnFlags = {"segment"};
+
 std::string given_key(const std::string& owner, const std::string& key) {
   return owner + "." + key;
 }
@@ -103,10 +107,8 @@ void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
                "fit a line per object and tour, project the points on it and re-mesh "
                "(mesh-linefit.ply)")
       ->group("Line fitting (3.35-3.41)");
-  // The segment table's method flag is --segment itself, which here also takes the method's
-  // parameters (METHOD:k=v).
   each_table([&](const char* group, const auto& table,
-                 auto& opts) { add_param_flags(cmd, opts, table, group, {"segment"}); },
+                 auto& opts) { add_param_flags(cmd, opts, table, group, kOwnFlags); },
              r.pipeline);
 }
 
@@ -115,6 +117,7 @@ void note_given_flags(const CLI::App& cmd, ProcessRequest& r) {
   each_table(
       [&](const char*, const auto& table, const auto&) {
         for (const auto& e : table.entries()) {
+          if (kOwnFlags.count(e.spec.flag)) continue;  // set through segment_spec instead
           std::size_t n = 0;
           for (const std::string& name : {"--" + e.spec.flag, "--no-" + e.spec.flag})
             if (const CLI::Option* opt = cmd.get_option_no_throw(name)) n += opt->count();

@@ -157,13 +157,12 @@ TEST(PipelineCli, FlagsReachTheirStages) {
   EXPECT_EQ(linefit.triangles.size(),
             r.at("line_fit").at("mesh").at("triangles").get<std::size_t>());
   EXPECT_EQ(r.at("outputs").at("mesh_linefit"), dir + "/mesh-linefit.ply");
-  // Stepsize 5 keeps about a fifth of the vertices of stepsize 1.
-  const std::string dir1 = dir + "/s1";
-  ASSERT_EQ(helixscan("process " + kDemo + " -o " + dir1).exit_code, 0);
-  const double ratio = read_report(dir1).at("mesh").at("vertices").get<double>() /
-                       r.at("mesh").at("vertices").get<double>();
-  EXPECT_GT(ratio, 4.0);
-  EXPECT_LT(ratio, 6.0);
+  // Stepsize 5: every vertex is on a column that is a multiple of 5 (count = column + 1).
+  const io::PlyData mesh = io::read_ply(dir + "/mesh.ply");
+  const io::PlyValues* count = mesh.property("count");
+  ASSERT_NE(count, nullptr);
+  ASSERT_FALSE(count->values.empty());
+  for (const double c : count->values) ASSERT_EQ(static_cast<long>(c - 1) % 5, 0) << c;
 }
 
 TEST(PipelineCli, APipelineFileRunsItsStagesWithItsOptions) {

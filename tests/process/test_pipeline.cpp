@@ -174,6 +174,11 @@ PipelineOptions grid_stages(bool line_fit) {
   o.stages = PipelineOptions::default_stages(line_fit);
   o.stages.erase(o.stages.begin());  // no preprocess: the grid is points already
   o.segment.min_object_points = 10;
+  // The thesis' constants (3.3.2.4): with 1, an edge as long as its tour's mean spacing is cut
+  // as often as kept, and off-axis beams on a flat wall are spaced wider than the mean.
+  o.triangulate.horconst = 1.5;
+  o.triangulate.verconst = 1.2;
+  o.triangulate.diaconst = 1.5;
   return o;
 }
 
@@ -203,14 +208,14 @@ TEST(PipelineRun, EveryStageRunsTimedInOrderAndFillsTheChannels) {
   for (const std::int32_t id : board_ids) EXPECT_EQ(wall_ids.count(id), 0u) << id;
 
   // The mesh covers both surfaces and never bridges the 1 m step between them.
-  ASSERT_GT(r.mesh->triangle_count(), 1000u);
+  ASSERT_GT(r.mesh->triangle_count(), 2500u);  // of 2 × 23 × 79 = 3634 cells' triangles
   for (const auto& t : r.mesh->triangles) {
     const auto b = scene.on_board[r.mesh->vertex_cell[t[0]]];
     EXPECT_EQ(scene.on_board[r.mesh->vertex_cell[t[1]]], b);
     EXPECT_EQ(scene.on_board[r.mesh->vertex_cell[t[2]]], b);
   }
   // The line fit re-meshes the same two surfaces from the projected points.
-  EXPECT_GT(r.mesh_linefit->triangle_count(), 1000u);
+  EXPECT_GT(r.mesh_linefit->triangle_count(), 2500u);
   EXPECT_FALSE(r.lines->empty());
 }
 
