@@ -171,6 +171,10 @@ nlohmann::ordered_json run_processing(const ProcessRequest& args) {
     progress.update(1);
     t = std::chrono::steady_clock::now();
     scan.pre = process::preprocess(raw.samples, raw.rig, options.preprocess);
+    // No stage and no output here reads the beam angles, E2 or the per-cell sample counts: 28
+    // bytes a cell (15 a sample) less for every stage after (bench_process, peak memory).
+    for (const auto name : {channel::kQ1Rad, channel::kQ2Rad, channel::kE2Deg, channel::kSamples})
+      scan.pre->grid.remove(name);
     timing.emplace_back("preprocess", ms_since(t));
     progress.update(2);
     scan.input = {raw.path, io::raw_format_name(raw.format), raw.samples.size(), raw.gaps,
