@@ -22,6 +22,9 @@ const ParamTable<NoiseOptions>& NoiseOptions::params() {
     t.real("noise_sigmas", "noise-sigmas", "", &NoiseOptions::noise_sigmas, 0.0, 100.0,
            "mixed: a jump is also longer than this many sigma of the range noise, which is "
            "estimated from the scan itself per amplitude");
+    t.integer("max_run_cells", "noise-max-run", "cells", &NoiseOptions::max_run_cells, 1, 1000,
+              "mixed: a run of at most this many cells along a row, between a jump to a nearer "
+              "and a jump to a farther surface, is mixed (the footprint's share changes in steps)");
     t.real("amplitude_drop", "noise-amplitude-drop", "", &NoiseOptions::amplitude_drop, 0.0, 255.0,
            "mixed: amplitude below the nearer neighbour's by this much marks a point behind it "
            "with a jump on its far side as mixed");
@@ -140,6 +143,33 @@ bool mixed_along(const Cells& c, const JumpTest& jump, const NoiseOptions& o, st
          c.amplitude[near] - c.amplitude[k] >= static_cast<float>(o.amplitude_drop);
 }
 
+/// Along the cell sequence [begin, end) (neighbours k, k+1): splits it at jumps into runs of
+/// cells on one surface and marks every run of at most `max_run` cells that lies between a jump
+/// to a nearer and a jump to a farther run — the mixed pixels of a footprint crossing an edge,
+/// whose share of the far surface changes in steps from beam to beam. A single cell is such a
+/// run when it has jumps on both sides with one neighbour nearer and one farther.
+void mark_mixed_runs(const Cells& c, const JumpTest& jump, std::size_t max_run, std::size_t begin,
+                     std::size_t end, std::span<std::uint8_t> out) {
+  bool left_jump = false;  // the previous run ended at a jump into the next one
+  std::size_t t = begin;
+  while (t < end) {
+    if (!c.valid[t]) {
+      left_jump = false;
+      ++t;
+      continue;
+    }
+    std::size_t e = t;
+    while (e + 1 < end && c.valid[e + 1] && !jump(c, e, e + 1)) ++e;
+    const bool right_jump = e + 1 < end && c.valid[e + 1];
+    if (left_jump && right_jump && e - t + 1 <= max_run &&
+        (c.range[t - 1] - c.range[t]) * (c.range[e + 1] - c.range[e]) < 0) {
+      for (std::size_t k = t; k <= e; ++k) out[k] = 1;
+    }
+    left_jump = right_jump;
+    t = e + 1;
+  }
+}
+
 }  // namespace
 
 NoiseResult mark_noise(Grid& grid, std::span<const TourResolution> res, const NoiseOptions& o) {
@@ -168,6 +198,17 @@ NoiseResult mark_noise(Grid& grid, std::span<const TourResolution> res, const No
   jump_v.sin2_min = sin_min_v * sin_min_v;
   const std::size_t rows = grid.rows(), cols = grid.cols(), n = grid.size();
   const bool helix = grid.is_helix();
+  // Mixed runs along the rows; on a helix the rows are one sequence across the tour seams.
+  LargeVector<std::uint8_t> row_mixed(mixed ? n : 0, 0);
+  if (mixed) {
+    const auto max_run = static_cast<std::size_t>(o.max_run_cells);
+    if (helix) {
+      mark_mixed_runs(c, jump, max_run, 0, n, row_mixed);
+    } else {
+      for (std::size_t i = 0; i < rows; ++i)
+        mark_mixed_runs(c, jump, max_run, i * cols, (i + 1) * cols, row_mixed);
+    }
+  }
 
   for (std::size_t i = 0; i < rows; ++i) {
     const double threshold = res[i].vertical_m;  // 3.3.2.2: threshold(i) = vertical resolution(i)
@@ -188,8 +229,8 @@ NoiseResult mark_noise(Grid& grid, std::span<const TourResolution> res, const No
         // continuing smoothly along its own.
         const bool supported = (left != npos && c.valid[left] && !jump(c, k, left)) ||
                                (right != npos && c.valid[right] && !jump(c, k, right));
-        is_noisy = (!supported && threshold > 0 && spike(c, k, up, down, threshold)) ||
-                   mixed_along(c, jump, o, k, left, right) ||
+        is_noisy = row_mixed[k] ||
+                   (!supported && threshold > 0 && spike(c, k, up, down, threshold)) ||
                    mixed_along(c, jump_v, o, k, up, down);
       }
       if (is_noisy) {

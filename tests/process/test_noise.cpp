@@ -1,0 +1,223 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <utility>
+
+#include "grid_fixtures.hpp"
+#include "process/noise.hpp"
+#include "process/resolution.hpp"
+
+namespace helix::process {
+namespace {
+
+using test::BeamGrid;
+using test::make_grid;
+using test::set_range;
+using test::wall_range;
+using Cell = std::pair<std::size_t, std::size_t>;
+
+std::set<Cell> run(Grid& g, const std::string& method) {
+  NoiseOptions o;
+  o.method = method;
+  const auto res = tour_resolutions(g);
+  const NoiseResult r = mark_noise(g, res, o);
+  EXPECT_EQ(r.method, method);
+  const auto noisy = g.get<std::uint8_t>(channel::kNoisy);
+  std::set<Cell> cells;
+  for (std::size_t k = 0; k < g.size(); ++k)
+    if (noisy[k]) cells.insert({k / g.cols(), k % g.cols()});
+  EXPECT_EQ(r.noisy_points, cells.size());
+  return cells;
+}
+
+Grid wall(const BeamGrid& b, double d_m) {
+  return make_grid(
+      b, [&](std::size_t, std::size_t, double q1, double q2) { return wall_range(d_m, q1, q2); });
+}
+
+TEST(Noise, APlaneHasNoNoise) {
+  BeamGrid b;
+  b.rows = 6;
+  b.cols = 300;
+  Grid g = wall(b, 1.5);
+  EXPECT_TRUE(run(g, "thesis").empty());
+  EXPECT_TRUE(run(g, "mixed").empty());
+  // With 1 mm of range noise (the sensor's at strong returns), seeded: still none.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  const auto r = g.get<double>(channel::kRangeM);
+  for (std::size_t i = 0; i < b.rows; ++i)
+    for (std::size_t j = 0; j < b.cols; ++j) set_range(g, i, j, r[g.index(i, j)] + noise(rng));
+  EXPECT_TRUE(run(g, "thesis").empty());
+  EXPECT_TRUE(run(g, "mixed").empty());
+}
+
+TEST(Noise, ASpikeIsNoisyForBothMethodsAndItsNeighboursAreNot) {
+  BeamGrid b;
+  b.rows = 5;
+  Grid g = wall(b, 1.5);
+  set_range(g, 2, 40, 1.5 + 0.3);  // Eq. 3.30/3.31: 30 cm above all four neighbours
+  const std::set<Cell> spike = {{2, 40}};
+  EXPECT_EQ(run(g, "thesis"), spike);
+  EXPECT_EQ(run(g, "mixed"), spike);
+}
+
+TEST(Noise, AStepEdgeFlagsOnlyItsMixedPixels) {
+  // Fig. 3.29: a board at 1.5 m in front of a wall at 3 m; the two beams straddling the edge
+  // return ranges between the two (shares 0.5 and 0.8 of the wall). The thesis' test misses them
+  // (they are below the wall behind); `mixed` finds exactly them, not the board's or the wall's
+  // edge points.
+  BeamGrid b;
+  b.rows = 5;
+  b.cols = 200;
+  Grid g = make_grid(b, [](std::size_t, std::size_t j, double q1, double q2) {
+    return wall_range(j < 100 ? 1.5 : 3.0, q1, q2);
+  });
+  std::set<Cell> mixed;
+  const auto r = g.get<double>(channel::kRangeM);
+  for (std::size_t i = 0; i < b.rows; ++i) {
+    const double near = r[g.index(i, 99)], far = r[g.index(i, 102)];
+    set_range(g, i, 100, near + 0.5 * (far - near));
+    set_range(g, i, 101, near + 0.8 * (far - near));
+    mixed.insert({i, 100});
+    mixed.insert({i, 101});
+  }
+  EXPECT_TRUE(run(g, "thesis").empty());
+  EXPECT_EQ(run(g, "mixed"), mixed);
+  // With no mixed pixel at all the edge itself is clean.
+  Grid clean = make_grid(b, [](std::size_t, std::size_t j, double q1, double q2) {
+    return wall_range(j < 100 ? 1.5 : 3.0, q1, q2);
+  });
+  EXPECT_TRUE(run(clean, "mixed").empty());
+}
+
+TEST(Noise, CylinderSilhouettesGiveTheirMixedPixels) {
+  // An upright cylinder (radius 0.2 m, axis 1.5 m ahead) before a wall at 3 m; at each silhouette
+  // one beam straddles limb and wall (half each). Flagged: those two per row, and at most the
+  // cylinder's own points seen at grazing incidence (beyond 80°) next to them.
+  BeamGrid b;
+  b.rows = 3;
+  b.cols = 400;
+  const double step = b.col_step_rad, radius = 0.2, axis = 1.5;
+  auto cylinder = [&](double q1) {  // range to the cylinder along azimuth q1 (horizontal), or 0
+    const double c = std::cos(q1), s = std::sin(q1);
+    const double disc = radius * radius - axis * axis * s * s;
+    return disc < 0 ? 0.0 : axis * c - std::sqrt(disc);
+  };
+  auto az = [&](std::size_t j) { return (static_cast<double>(j) - 200.0) * step; };
+  Grid g = make_grid(b, [&](std::size_t, std::size_t j, double, double q2) {
+    const double rc = cylinder(az(j));
+    return rc > 0 ? rc / std::cos(q2) : wall_range(3.0, az(j), q2);
+  });
+  std::set<Cell> mixed, grazing;
+  const auto r = g.get<double>(channel::kRangeM);
+  for (std::size_t i = 0; i < b.rows; ++i) {
+    for (std::size_t j = 1; j + 1 < b.cols; ++j) {
+      const bool on = cylinder(az(j)) > 0;
+      if (on && (cylinder(az(j - 1)) <= 0 || cylinder(az(j + 1)) <= 0)) {
+        const std::size_t out = cylinder(az(j - 1)) <= 0 ? j - 1 : j + 1;
+        const double near = r[g.index(i, j)], far = r[g.index(i, out)];
+        set_range(g, i, out, near + 0.5 * (far - near));
+        mixed.insert({i, out});
+      }
+      if (on) {  // incidence: angle between the beam and the cylinder's normal
+        const double q1 = az(j), rc = cylinder(q1);
+        const double px = rc * std::cos(q1) - axis, pz = rc * std::sin(q1);
+        const double cos_inc = -(px * std::cos(q1) + pz * std::sin(q1)) / radius;
+        if (cos_inc < std::cos(80.0 * 3.14159265358979323846 / 180)) grazing.insert({i, j});
+      }
+    }
+  }
+  ASSERT_EQ(mixed.size(), 2 * b.rows);
+  const std::set<Cell> flagged = run(g, "mixed");
+  for (const Cell& c : mixed) EXPECT_TRUE(flagged.count(c)) << c.first << "," << c.second;
+  for (const Cell& c : flagged)
+    EXPECT_TRUE(mixed.count(c) || grazing.count(c)) << c.first << "," << c.second;
+  EXPECT_TRUE(run(g, "thesis").empty());
+}
+
+TEST(Noise, TheAmplitudeDropConfirmsAMixedPixelBehindTheNearerSurface) {
+  // Vertically the rows are 6 cm apart: a beam at the board's top edge that lost a little of its
+  // footprint to the wall reads 5 cm behind the board — no steep segment towards the board, but
+  // a jump to the wall above and an amplitude 10 counts below the board's.
+  BeamGrid b;
+  b.rows = 5;
+  b.row_step_rad = 0.04;
+  b.first_q2_rad = -0.08;
+  Grid g = make_grid(b, [](std::size_t i, std::size_t, double q1, double q2) {
+    return wall_range(i < 4 ? 1.5 : 3.0, q1, q2);
+  });
+  const auto r = g.get<double>(channel::kRangeM);
+  for (std::size_t j = 0; j < b.cols; ++j) set_range(g, 3, j, r[g.index(3, j)] + 0.05);
+  EXPECT_TRUE(run(g, "mixed").empty());  // same amplitude: nothing says it is mixed
+  auto amplitude = g.get<float>(channel::kAmplitude);
+  for (std::size_t j = 0; j < b.cols; ++j) amplitude[g.index(3, j)] -= 10.0f;
+  const std::set<Cell> flagged = run(g, "mixed");
+  EXPECT_EQ(flagged.size(), b.cols);
+  for (const Cell& c : flagged) EXPECT_EQ(c.first, 3u);
+  EXPECT_TRUE(run(g, "thesis").empty());
+}
+
+TEST(Noise, HorizontalNeighboursCrossTheTourSeamOnAHelixOnly) {
+  // Two rows: the spike at (1, 0) has no row below, so only Eq. 3.30 can find it, through the
+  // last cell of row 0 — on a helix that is its left neighbour, on a plain grid it has none.
+  BeamGrid b;
+  b.rows = 2;
+  b.cols = 50;
+  for (bool helix : {true, false}) {
+    b.helix = helix;
+    Grid g = make_grid(b, [](std::size_t, std::size_t, double, double) { return 2.0; });
+    set_range(g, 1, 0, 2.5);
+    EXPECT_EQ(run(g, "thesis").size(), helix ? 1u : 0u) << helix;
+  }
+}
+
+TEST(Noise, HolesAreNeverNoisyAndValidIsUntouched) {
+  BeamGrid b;
+  b.rows = 3;
+  Grid g = make_grid(b, [](std::size_t i, std::size_t j, double, double) {
+    return i == 1 && j == 10 ? 0.0 : 2.0;
+  });
+  set_range(g, 1, 11, 2.6);  // next to the hole: Eq. 3.30 needs both neighbours measured
+  const auto before = std::vector<std::uint8_t>(g.get<std::uint8_t>(channel::kValid).begin(),
+                                                g.get<std::uint8_t>(channel::kValid).end());
+  const std::set<Cell> flagged = run(g, "thesis");
+  EXPECT_EQ(flagged, (std::set<Cell>{{1, 11}}));  // found vertically (Eq. 3.31)
+  const auto valid = g.get<std::uint8_t>(channel::kValid);
+  EXPECT_TRUE(std::equal(valid.begin(), valid.end(), before.begin()));
+  EXPECT_EQ(g.get<std::uint8_t>(channel::kNoisy)[g.index(1, 10)], 0);
+}
+
+TEST(Noise, OffClearsTheChannelAndBadInputIsAUsageError) {
+  BeamGrid b;
+  Grid g = wall(b, 1.5);
+  set_range(g, 1, 5, 2.0);
+  EXPECT_EQ(run(g, "mixed").size(), 1u);
+  EXPECT_TRUE(run(g, "off").empty());
+  const auto res = tour_resolutions(g);
+  NoiseOptions o;
+  o.method = "median";
+  EXPECT_THROW(mark_noise(g, res, o), Error);
+  o = {};
+  o.min_angle_deg = 0;
+  EXPECT_THROW(mark_noise(g, res, o), Error);
+  o = {};
+  EXPECT_THROW(mark_noise(g, std::span(res).first(1), o), Error);
+}
+
+TEST(Noise, ParamTableDescribesEveryOption) {
+  const auto& t = NoiseOptions::params();
+  EXPECT_EQ(t.owner(), "noise");
+  ASSERT_NE(t.find("method"), nullptr);
+  EXPECT_EQ(t.find("method")->spec.flag, "noise");
+  NoiseOptions o;
+  t.apply_json(o, nlohmann::json{{"method", "thesis"}, {"min_angle_deg", 5.0}}, "pipeline.json");
+  EXPECT_EQ(o.method, "thesis");
+  EXPECT_EQ(o.min_angle_deg, 5.0);
+  EXPECT_THROW(t.apply_json(o, nlohmann::json{{"method", "x"}}, "pipeline.json"), Error);
+}
+
+}  // namespace
+}  // namespace helix::process

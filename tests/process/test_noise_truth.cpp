@@ -1,0 +1,59 @@
+/// Precision and recall of the noisy-point methods against the virtual rig's ground truth on the
+/// chapter-4 scenes with depth edges (issue 4: `mixed` ≥ 0.9 for both).
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "noise_truth.hpp"
+#include "process/noise.hpp"
+#include "process/resolution.hpp"
+
+namespace helix::process {
+namespace {
+
+struct Scores {
+  test::PrecisionRecall thesis, mixed;
+};
+
+Scores score_scene(const std::string& scene, std::int64_t seed = 1) {
+  test::TruthScan scan = test::simulate_truth_scan(scene, test::chapter4_params(), seed);
+  Grid& g = scan.pre.grid;
+  const auto res = tour_resolutions(g);
+  Scores s;
+  NoiseOptions o;
+  o.method = "thesis";
+  mark_noise(g, res, o);
+  s.thesis = test::score_noise(g, scan.truth);
+  o.method = "mixed";
+  mark_noise(g, res, o);
+  s.mixed = test::score_noise(g, scan.truth);
+  return s;
+}
+
+TEST(NoiseTruth, MixedFindsTheMixedPixelsOfEveryChapter4Scene) {
+  test::PrecisionRecall thesis_all, mixed_all;
+  for (const std::string& scene : test::noise_truth_scenes()) {
+    const Scores s = score_scene(scene);
+    std::printf(
+        "%-24s mixed cells %5llu | thesis P %.3f R %.3f | mixed P %.3f R %.3f (fp %llu fn %llu)\n",
+        scene.c_str(),
+        static_cast<unsigned long long>(s.mixed.true_positive + s.mixed.false_negative),
+        s.thesis.precision(), s.thesis.recall(), s.mixed.precision(), s.mixed.recall(),
+        static_cast<unsigned long long>(s.mixed.false_positive),
+        static_cast<unsigned long long>(s.mixed.false_negative));
+    EXPECT_GE(s.mixed.precision(), 0.9) << scene;
+    EXPECT_GE(s.mixed.recall(), 0.9) << scene;
+    thesis_all += s.thesis;
+    mixed_all += s.mixed;
+  }
+  std::printf("%-24s | thesis P %.3f R %.3f | mixed P %.3f R %.3f\n", "all", thesis_all.precision(),
+              thesis_all.recall(), mixed_all.precision(), mixed_all.recall());
+  EXPECT_GE(mixed_all.precision(), 0.9);
+  EXPECT_GE(mixed_all.recall(), 0.9);
+  // The thesis' test only looks for spikes: most mixed pixels lie between their neighbours.
+  EXPECT_LT(thesis_all.recall(), mixed_all.recall());
+}
+
+}  // namespace
+}  // namespace helix::process
