@@ -4,5 +4,6 @@ helix_library(process
     report.cpp
     resolution.cpp
     noise.cpp
+    mixed_pixels.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json
 )

@@ -1,9 +1,9 @@
 #include "process/noise.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <numbers>
+#include <string>
+
+#include "process/mixed_pixels.hpp"
 
 namespace helix::process {
 
@@ -38,9 +38,8 @@ namespace {
 constexpr std::size_t npos = Grid::npos;
 
 struct Cells {
-  std::span<const double> range, x, y, z;
+  std::span<const double> range;
   std::span<const std::uint8_t> valid;
-  std::span<const float> amplitude;  // empty when the grid has none
 };
 
 /// Eqs. 3.30–3.31 for one pair of opposite neighbours: the point's range exceeds both by more
@@ -48,126 +47,6 @@ struct Cells {
 bool spike(const Cells& c, std::size_t k, std::size_t a, std::size_t b, double threshold) {
   return a != npos && b != npos && c.valid[a] && c.valid[b] &&
          c.range[k] - c.range[a] > threshold && c.range[k] - c.range[b] > threshold;
-}
-
-/// Range noise σ per amplitude count, estimated from the scan itself: along the rows the second
-/// difference d = r_k − (r_{k−1} + r_{k+1})/2 of a smooth surface is noise of σ·√1.5, and
-/// E|d| = σ·√1.5·√(2/π). Differences beyond `clip_m` (edges) are left out; a sparse amplitude
-/// bin borrows its neighbours' cells until it has enough. Without amplitudes: one σ for all.
-class NoiseModel {
- public:
-  static constexpr std::size_t kBins = 256;
-
-  NoiseModel() = default;  ///< σ = 0 everywhere
-
-  NoiseModel(const Grid& g, std::span<const double> range, std::span<const std::uint8_t> valid,
-             std::span<const float> amplitude, double clip_m) {
-    std::array<double, kBins> sum{};
-    std::array<std::uint64_t, kBins> count{};
-    const std::size_t cols = g.cols();
-    for (std::size_t i = 0; i < g.rows(); ++i) {
-      for (std::size_t k = i * cols + 1, end = (i + 1) * cols - 1; k < end; ++k) {
-        if (!(valid[k - 1] & valid[k] & valid[k + 1])) continue;
-        const double d = std::abs(range[k] - 0.5 * (range[k - 1] + range[k + 1]));
-        if (d > clip_m) continue;
-        const std::size_t b = bin(amplitude, k);
-        sum[b] += d;
-        ++count[b];
-      }
-    }
-    constexpr std::uint64_t kEnough = 200;
-    const double scale = std::sqrt(std::numbers::pi / 2.0) / std::sqrt(1.5);
-    for (std::size_t b = 0; b < kBins; ++b) {
-      double s = sum[b];
-      std::uint64_t n = count[b];
-      for (std::size_t w = 1; n < kEnough && w < kBins; ++w) {
-        if (b >= w) s += sum[b - w], n += count[b - w];
-        if (b + w < kBins) s += sum[b + w], n += count[b + w];
-      }
-      const double sigma = n ? scale * s / static_cast<double>(n) : 0.0;
-      sigma2_[b] = sigma * sigma;
-    }
-  }
-
-  static std::size_t bin(std::span<const float> amplitude, std::size_t k) {
-    if (amplitude.empty()) return 0;
-    const float a = amplitude[k];
-    return a > 0 ? std::min<std::size_t>(static_cast<std::size_t>(a + 0.5f), kBins - 1) : 0;
-  }
-  double sigma2(std::span<const float> amplitude, std::size_t k) const {
-    return sigma2_[bin(amplitude, k)];
-  }
-
- private:
-  std::array<double, kBins> sigma2_{};
-};
-
-/// The veiling test of laser shadow filters: the segment from point p to neighbour q makes an
-/// angle θ with p's beam, sin θ = |p × q| / (|p| |q − p|) (the sensor at the origin); below the
-/// minimum the segment runs along the beam, i.e. p and q lie on different sides of a depth jump.
-/// The segment must also be longer than the range noise could make it.
-struct JumpTest {
-  double sin2_min;
-  double min_jump2_m2;
-  double sigmas2;
-  const NoiseModel* noise;
-  bool operator()(const Cells& c, std::size_t p, std::size_t q) const {
-    if (q == npos || !c.valid[q]) return false;
-    const double px = c.x[p], py = c.y[p], pz = c.z[p];
-    const double qx = c.x[q], qy = c.y[q], qz = c.z[q];
-    const double dx = qx - px, dy = qy - py, dz = qz - pz;
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 < min_jump2_m2) return false;
-    if (d2 < sigmas2 * (noise->sigma2(c.amplitude, p) + noise->sigma2(c.amplitude, q)))
-      return false;
-    const double cx = py * qz - pz * qy, cy = pz * qx - px * qz, cz = px * qy - py * qx;
-    const double p2 = px * px + py * py + pz * pz;
-    return cx * cx + cy * cy + cz * cz < sin2_min * p2 * d2;
-  }
-};
-
-/// Mixed pixel along one grid direction with neighbours a and b: a jump on both sides (the point
-/// floats between two surfaces), or a jump to the farther side while it lies behind the nearer
-/// neighbour by more than the noise floor with an amplitude drop (the far surface took a share of
-/// the footprint's power).
-bool mixed_along(const Cells& c, const JumpTest& jump, const NoiseOptions& o, std::size_t k,
-                 std::size_t a, std::size_t b) {
-  const bool ja = jump(c, k, a), jb = jump(c, k, b);
-  // A mix of two surfaces lies between them: one neighbour nearer, one farther. (A point nearer
-  // than both is a thin object seen by one beam; farther than both, a spike for Eqs. 3.30-3.31.)
-  if (ja && jb) return (c.range[a] - c.range[k]) * (c.range[b] - c.range[k]) < 0;
-  if (!(ja || jb) || c.amplitude.empty()) return false;
-  const std::size_t near = ja ? b : a, far = ja ? a : b;
-  if (near == npos || !c.valid[near] || c.range[far] < c.range[k]) return false;
-  return c.range[k] - c.range[near] > o.min_jump_m &&
-         c.amplitude[near] - c.amplitude[k] >= static_cast<float>(o.amplitude_drop);
-}
-
-/// Along the cell sequence [begin, end) (neighbours k, k+1): splits it at jumps into runs of
-/// cells on one surface and marks every run of at most `max_run` cells that lies between a jump
-/// to a nearer and a jump to a farther run — the mixed pixels of a footprint crossing an edge,
-/// whose share of the far surface changes in steps from beam to beam. A single cell is such a
-/// run when it has jumps on both sides with one neighbour nearer and one farther.
-void mark_mixed_runs(const Cells& c, const JumpTest& jump, std::size_t max_run, std::size_t begin,
-                     std::size_t end, std::span<std::uint8_t> out) {
-  bool left_jump = false;  // the previous run ended at a jump into the next one
-  std::size_t t = begin;
-  while (t < end) {
-    if (!c.valid[t]) {
-      left_jump = false;
-      ++t;
-      continue;
-    }
-    std::size_t e = t;
-    while (e + 1 < end && c.valid[e + 1] && !jump(c, e, e + 1)) ++e;
-    const bool right_jump = e + 1 < end && c.valid[e + 1];
-    if (left_jump && right_jump && e - t + 1 <= max_run &&
-        (c.range[t - 1] - c.range[t]) * (c.range[e + 1] - c.range[e]) < 0) {
-      for (std::size_t k = t; k <= e; ++k) out[k] = 1;
-    }
-    left_jump = right_jump;
-    t = e + 1;
-  }
 }
 
 }  // namespace
@@ -179,64 +58,50 @@ NoiseResult mark_noise(Grid& grid, std::span<const TourResolution> res, const No
                                     " tours given, the grid has " + std::to_string(grid.rows()));
   NoiseResult result;
   result.method = o.method;
-  auto noisy = grid.add<std::uint8_t>(channel::kNoisy, 0);
-  if (o.method == "off") return result;
+  // Reuse the channel when it is there (a re-run): no fresh pages to fault in per call.
+  const auto existing = grid.find<std::uint8_t>(channel::kNoisy);
+  auto noisy = existing.size() == grid.size() ? grid.get<std::uint8_t>(channel::kNoisy)
+                                              : grid.add<std::uint8_t>(channel::kNoisy, 0);
+  if (o.method == "off") {
+    std::fill(noisy.begin(), noisy.end(), std::uint8_t{0});
+    return result;
+  }
 
-  const Cells c{grid.get<double>(channel::kRangeM),      grid.get<double>(channel::kXM),
-                grid.get<double>(channel::kYM),          grid.get<double>(channel::kZM),
-                grid.get<std::uint8_t>(channel::kValid), grid.find<float>(channel::kAmplitude)};
+  const Cells c{grid.get<double>(channel::kRangeM), grid.get<std::uint8_t>(channel::kValid)};
   const bool mixed = o.method == "mixed";
-  const double sin_min = std::sin(o.min_angle_deg * std::numbers::pi / 180.0);
-  // Edges are kept out of the noise estimate by a clip well above any plausible σ.
-  const NoiseModel noise_model =
-      mixed ? NoiseModel(grid, c.range, c.valid, c.amplitude, 5.0 * std::max(o.min_jump_m, 0.01))
-            : NoiseModel();
-  const double sin_min_v = std::sin(o.min_angle_vertical_deg * std::numbers::pi / 180.0);
-  const JumpTest jump{sin_min * sin_min, o.min_jump_m * o.min_jump_m,
-                      o.noise_sigmas * o.noise_sigmas, &noise_model};
-  JumpTest jump_v = jump;
-  jump_v.sin2_min = sin_min_v * sin_min_v;
+  // The mixed-pixel flags are computed into the channel itself, then replaced by 0/1 below.
+  if (mixed) mixed_pixel_flags(grid, o, noisy);
   const std::size_t rows = grid.rows(), cols = grid.cols(), n = grid.size();
   const bool helix = grid.is_helix();
-  // Mixed runs along the rows; on a helix the rows are one sequence across the tour seams.
-  LargeVector<std::uint8_t> row_mixed(mixed ? n : 0, 0);
-  if (mixed) {
-    const auto max_run = static_cast<std::size_t>(o.max_run_cells);
-    if (helix) {
-      mark_mixed_runs(c, jump, max_run, 0, n, row_mixed);
-    } else {
-      for (std::size_t i = 0; i < rows; ++i)
-        mark_mixed_runs(c, jump, max_run, i * cols, (i + 1) * cols, row_mixed);
-    }
-  }
 
   for (std::size_t i = 0; i < rows; ++i) {
     const double threshold = res[i].vertical_m;  // 3.3.2.2: threshold(i) = vertical resolution(i)
     for (std::size_t j = 0; j < cols; ++j) {
       const std::size_t k = i * cols + j;
-      if (!c.valid[k]) continue;
+      if (!c.valid[k]) {
+        noisy[k] = 0;
+        continue;
+      }
       // Horizontal neighbours run across the tour seam on a helix (SPEC §3.5).
       const std::size_t left = j > 0 || (helix && k > 0) ? k - 1 : npos;
       const std::size_t right = j + 1 < cols || (helix && k + 1 < n) ? k + 1 : npos;
       const std::size_t up = i > 0 ? k - cols : npos;
       const std::size_t down = i + 1 < rows ? k + cols : npos;
-      bool is_noisy = threshold > 0 && spike(c, k, left, right, threshold);  // Eq. 3.30
+      const bool tested = threshold > 0;
+      bool is_noisy = tested && spike(c, k, left, right, threshold);           // Eq. 3.30
+      const bool vertical_spike = tested && spike(c, k, up, down, threshold);  // Eq. 3.31
       if (!mixed) {
-        is_noisy = is_noisy || (threshold > 0 && spike(c, k, up, down, threshold));  // Eq. 3.31
-      } else if (!is_noisy) {
+        is_noisy = is_noisy || vertical_spike;
+      } else {
         // Eq. 3.31 only for a point its row does not support: rows lie far apart on a helix, and
         // a strip of wall seen between the floor and a board stands out from both rows while
         // continuing smoothly along its own.
-        const bool supported = (left != npos && c.valid[left] && !jump(c, k, left)) ||
-                               (right != npos && c.valid[right] && !jump(c, k, right));
-        is_noisy = row_mixed[k] ||
-                   (!supported && threshold > 0 && spike(c, k, up, down, threshold)) ||
-                   mixed_along(c, jump_v, o, k, up, down);
+        const std::uint8_t f = noisy[k];
+        is_noisy = is_noisy || (vertical_spike && !(f & mixed_flag::kRowSupported)) ||
+                   (f & (mixed_flag::kRowMixed | mixed_flag::kVerticalMixed)) != 0;
       }
-      if (is_noisy) {
-        noisy[k] = 1;
-        ++result.noisy_points;
-      }
+      noisy[k] = is_noisy ? 1 : 0;
+      result.noisy_points += is_noisy ? 1 : 0;
     }
   }
   return result;

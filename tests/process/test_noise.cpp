@@ -93,6 +93,75 @@ TEST(Noise, AStepEdgeFlagsOnlyItsMixedPixels) {
   EXPECT_TRUE(run(clean, "mixed").empty());
 }
 
+TEST(Noise, AStaircaseOfMixedPixelsAlongTheRowIsFlaggedAsARun) {
+  // A footprint's share of the far surface changes in steps (the simulator's 8 sub-rays, a real
+  // spot's speckle): along an edge nearly parallel to the row it stays on one step for several
+  // beams. 12 cells at shares 1/4, 1/2, 3/4 (4 each) between board and wall: all mixed. A strip
+  // of 20 cells (more than max_run_cells) at one depth between them is taken for a surface.
+  BeamGrid b;
+  b.rows = 3;
+  b.cols = 300;
+  auto make = [&](std::size_t strip) {
+    Grid g = make_grid(b, [](std::size_t, std::size_t j, double q1, double q2) {
+      return wall_range(j < 100 ? 1.5 : 3.0, q1, q2);
+    });
+    const auto r = g.get<double>(channel::kRangeM);
+    std::set<Cell> cells;
+    for (std::size_t i = 0; i < b.rows; ++i) {
+      const double near = r[g.index(i, 99)], far = r[g.index(i, 150)];
+      for (std::size_t j = 100; j < 100 + strip; ++j) {
+        const double share = strip == 12 ? 0.25 * static_cast<double>((j - 100) / 4 + 1) : 0.5;
+        set_range(g, i, j, near + share * (far - near));
+        cells.insert({i, j});
+      }
+    }
+    return std::pair{std::move(g), cells};
+  };
+  auto [stairs, mixed] = make(12);
+  EXPECT_EQ(run(stairs, "mixed"), mixed);
+  EXPECT_TRUE(run(stairs, "thesis").empty());
+  auto [strip, cells] = make(20);
+  EXPECT_TRUE(run(strip, "mixed").empty());
+}
+
+TEST(Noise, AThinObjectSeenByOneBeamIsKept) {
+  // A pole nearer than the wall on both sides is a real object, not a mix: a mix lies between.
+  BeamGrid b;
+  b.rows = 3;
+  Grid g = wall(b, 3.0);
+  for (std::size_t i = 0; i < b.rows; ++i) set_range(g, i, 50, 1.0);
+  EXPECT_TRUE(run(g, "mixed").empty());
+  EXPECT_TRUE(run(g, "thesis").empty());  // Eqs. 3.30-3.31 look for points above, not below
+}
+
+TEST(Noise, ANoisyFloorAtGrazingIncidenceIsClean) {
+  // The floor 0.5 m below the sensor, rows 2.6° apart from −30° up to −7.6° (a grazing angle of
+  // 7.6°, 3.8 m away), with range noise of 1 mm at strong and 6 mm at weak returns (amplitude
+  // falling with range): no row is a spike, no cell a mix.
+  BeamGrid b;
+  b.rows = 10;
+  b.cols = 2000;
+  b.first_q2_rad = -30.0 * 3.14159265358979323846 / 180;
+  b.row_step_rad = 2.6 * 3.14159265358979323846 / 180;
+  Grid g =
+      make_grid(b, [](std::size_t, std::size_t, double, double q2) { return 0.5 / std::sin(-q2); });
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const auto r = g.get<double>(channel::kRangeM);
+  auto amplitude = g.get<float>(channel::kAmplitude);
+  for (std::size_t i = 0; i < b.rows; ++i) {
+    for (std::size_t j = 0; j < b.cols; ++j) {
+      const std::size_t k = g.index(i, j);
+      const double range = r[k];
+      amplitude[k] = static_cast<float>(std::round(80.0 - 15.0 * range));
+      const double sigma = range < 2.0 ? 0.001 : 0.006;
+      set_range(g, i, j, range + sigma * unit(rng));
+    }
+  }
+  EXPECT_TRUE(run(g, "thesis").empty());
+  EXPECT_TRUE(run(g, "mixed").empty());
+}
+
 TEST(Noise, CylinderSilhouettesGiveTheirMixedPixels) {
   // An upright cylinder (radius 0.2 m, axis 1.5 m ahead) before a wall at 3 m; at each silhouette
   // one beam straddles limb and wall (half each). Flagged: those two per row, and at most the
