@@ -21,7 +21,7 @@ struct NoiseOptions {
   double min_jump_m = 0.01;             ///< a jump is also at least this long
   double noise_sigmas = 5.0;    ///< ... and this many σ of the range noise at its amplitude
   int max_run_cells = 16;       ///< along a row, runs this short between two jumps can be mixed
-  double amplitude_drop = 6.0;  ///< amplitude below the nearer side's by this much confirms a mix
+  double amplitude_drop = 5.0;  ///< amplitude below the nearer side's by this much confirms a mix
 
   static const ParamTable<NoiseOptions>& params();
 };

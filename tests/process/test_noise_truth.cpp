@@ -36,12 +36,13 @@ TEST(NoiseTruth, MixedFindsTheMixedPixelsOfEveryChapter4Scene) {
   for (const std::string& scene : test::noise_truth_scenes()) {
     const Scores s = score_scene(scene);
     std::printf(
-        "%-24s mixed cells %5llu | thesis P %.3f R %.3f | mixed P %.3f R %.3f (fp %llu fn %llu)\n",
+        "%-22s mixed %4llu | thesis flags %4llu P %.3f R %.3f | mixed flags %4llu P %.3f R %.3f\n",
         scene.c_str(),
         static_cast<unsigned long long>(s.mixed.true_positive + s.mixed.false_negative),
-        s.thesis.precision(), s.thesis.recall(), s.mixed.precision(), s.mixed.recall(),
-        static_cast<unsigned long long>(s.mixed.false_positive),
-        static_cast<unsigned long long>(s.mixed.false_negative));
+        static_cast<unsigned long long>(s.thesis.true_positive + s.thesis.false_positive),
+        s.thesis.precision(), s.thesis.recall(),
+        static_cast<unsigned long long>(s.mixed.true_positive + s.mixed.false_positive),
+        s.mixed.precision(), s.mixed.recall());
     EXPECT_GE(s.mixed.precision(), 0.9) << scene;
     EXPECT_GE(s.mixed.recall(), 0.9) << scene;
     thesis_all += s.thesis;
