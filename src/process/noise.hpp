@@ -1,7 +1,9 @@
 #pragma once
 /// Noisy points (3.3.2.2): method `thesis` (Eqs. 3.30–3.31, spikes above both neighbours), method
-/// `mixed` (the default: the thesis' test plus mixed pixels — points floating between an object and
-/// what lies behind it, Fig. 3.29), or `off`. Noise is the channel `noisy`; nothing is deleted.
+/// `mixed` (the default: Eq. 3.30, Eq. 3.31 where the row does not support the point, and mixed
+/// pixels — points floating between an object and what lies behind it, Fig. 3.29, found by the
+/// veiling angle along both grid directions and the amplitude drop), or `off`. Noise is the channel
+/// `noisy`; nothing is deleted.
 
 #include <cstdint>
 #include <span>
