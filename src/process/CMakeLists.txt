@@ -14,6 +14,7 @@ helix_library(process
     line_fit.cpp
     pipeline.cpp
     pipeline_report.cpp
+    mixed_pixels.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb
 )

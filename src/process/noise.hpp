@@ -1,7 +1,9 @@
 #pragma once
 /// Noisy points (3.3.2.2): method `thesis` (Eqs. 3.30–3.31, spikes above both neighbours), method
-/// `mixed` (the default: the thesis' test plus mixed pixels — points floating between an object and
-/// what lies behind it, Fig. 3.29), or `off`. Noise is the channel `noisy`; nothing is deleted.
+/// `mixed` (the default: Eq. 3.30, Eq. 3.31 where the row does not support the point, and mixed
+/// pixels — points floating between an object and what lies behind it, Fig. 3.29, found by the
+/// veiling angle along both grid directions and the amplitude drop), or `off`. Noise is the channel
+/// `noisy`; nothing is deleted.
 
 #include <cstdint>
 #include <span>
@@ -16,9 +18,12 @@ namespace helix::process {
 struct NoiseOptions {
   std::string method = "mixed";  ///< thesis | mixed | off
   // Mixed-pixel test (method `mixed`); docs/processing.md "Noisy points" justifies the defaults.
-  double min_angle_deg = 10.0;  ///< veiling angle: beam vs. segment to a neighbour below it = jump
-  double min_jump_m = 0.01;     ///< a jump is also at least this long (range noise floor)
-  double amplitude_drop = 6.0;  ///< amplitude below the nearer side's by this much confirms a mix
+  double min_angle_deg = 10.0;  ///< veiling angle along a row: beam vs. segment to a neighbour
+  double min_angle_vertical_deg = 5.0;  ///< the same between rows
+  double min_jump_m = 0.01;             ///< a jump is also at least this long
+  double noise_sigmas = 5.0;    ///< ... and this many σ of the range noise at its amplitude
+  int max_run_cells = 16;       ///< along a row, runs this short between two jumps can be mixed
+  double amplitude_drop = 5.0;  ///< amplitude below the nearer side's by this much confirms a mix
 
   static const ParamTable<NoiseOptions>& params();
 };
