@@ -1,7 +1,8 @@
 // The environment apart from the objects (SPEC §4): a floor, wall or ceiling is a plane longer than
-// any object, found by RANSAC over the whole scan; only the connected parts of its inliers that
-// are not thin strips (another surface crossing the plane) are claimed, so an object standing on
-// the floor loses only its bottom few centimetres to the floor and becomes its own component.
+// any object, found by RANSAC over the whole scan. Its size is measured over the connected parts
+// of its inliers that are not thin strips (where the plane merely crosses another surface); once
+// it is environment it claims every inlier, so an object standing on the floor loses only its
+// bottom few centimetres to the floor and becomes its own component.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <random>
@@ -174,12 +175,12 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     const auto id = static_cast<std::int32_t>(planes.size());
     for (const std::uint32_t k : candidates) {
       if (!inlier[k]) continue;
-      if (kept(k)) {
-        if (environment)
-          env[k] = id;
-        else
-          tried[k] = 1;  // an object's plane: look elsewhere next time
-      }
+      // An environment plane claims all its points: the strips only mislead the size test, and a
+      // short arc of floor between two objects is floor too. An object's plane is left alone.
+      if (environment)
+        env[k] = id;
+      else if (kept(k))
+        tried[k] = 1;  // look elsewhere next time
       inlier[k] = 0;
     }
     if (!environment) continue;

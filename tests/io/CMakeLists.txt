@@ -13,3 +13,4 @@ helix_test(test_real_ouster SOURCES test_real_ouster.cpp LIBS helix_io Eigen3::E
 helix_test(test_real_pcd SOURCES test_real_pcd.cpp LIBS helix_io Eigen3::Eigen liblzf::liblzf)
 helix_test(test_real_sick SOURCES test_real_sick.cpp LIBS helix_io Eigen3::Eigen)
 helix_test(test_real_organized_scan SOURCES test_real_organized_scan.cpp LIBS helix_io Eigen3::Eigen)
+helix_test(test_uos3d_pose SOURCES test_uos3d_pose.cpp LIBS helix_io Eigen3::Eigen)

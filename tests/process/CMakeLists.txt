@@ -3,3 +3,8 @@ helix_test(test_slow_angle_trig SOURCES test_slow_angle_trig.cpp LIBS helix_proc
 helix_test(test_report SOURCES test_report.cpp LIBS helix_process)
 helix_test(test_plane_fit SOURCES test_plane_fit.cpp LIBS helix_process)
 helix_test(test_segment SOURCES test_segment.cpp LIBS helix_process)
+helix_test(test_segment_scenes SOURCES test_segment_scenes.cpp
+  LIBS helix_process helix_io helix_scene nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(test_segment_scenes PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_segment_scenes helixscan)
+helix_test(test_segment_real SOURCES test_segment_real.cpp LIBS helix_process helix_io liblzf::liblzf)
