@@ -17,6 +17,7 @@ namespace {
 
 constexpr int kHypotheses = 400;
 constexpr std::size_t kScoreSample = 4000;
+constexpr std::size_t kExtentSample = 20000;  // quantiles of the extent from at most this many
 
 struct Plane {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -161,14 +162,20 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       }
       parts[static_cast<std::size_t>(part_of[root])].add(c.point(k));
     }
+    std::vector<std::uint8_t> part_kept(parts.size());
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      part_kept[i] = parts[i].count() >= min_piece && parts[i].in_plane_sigma_m()[1] >= tol;
     auto kept = [&](std::uint32_t k) {
       const std::uint32_t root = uf.find(k);
-      const PlaneAccumulator& part = parts[static_cast<std::size_t>(part_of[root])];
-      return root == largest || (part.count() >= min_piece && part.in_plane_sigma_m()[1] >= tol);
+      return root == largest || part_kept[static_cast<std::size_t>(part_of[root])];
     };
-    std::vector<Eigen::Vector3d> kept_points;
+    std::vector<std::uint32_t> kept_cells;
     for (const std::uint32_t k : candidates)
-      if (inlier[k] && kept(k)) kept_points.push_back(c.point(k));
+      if (inlier[k] && kept(k)) kept_cells.push_back(k);
+    std::vector<Eigen::Vector3d> kept_points;
+    const std::size_t stride = kept_cells.size() / kExtentSample + 1;
+    for (std::size_t i = 0; i < kept_cells.size(); i += stride)
+      kept_points.push_back(c.point(kept_cells[i]));
     // Its extent over every kept part: an object before a wall cuts the wall in two.
     const Eigen::Vector2d extent = robust_extent_m(kept_points);
     const bool environment = largest_size >= min_piece && extent[0] >= o.env_min_extent_m;
