@@ -7,5 +7,6 @@ helix_library(process
     segment_options.cpp
     environment.cpp
     segment.cpp
+    segment_report.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
 )

@@ -3,6 +3,7 @@
 /// threshold conditions (Eqs. 3.1–3.5), 3D objects as connected components over the grid, the
 /// environment (floor, walls, ceiling) apart from the objects, and a TLS plane per object.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -50,5 +51,11 @@ struct SegmentResult {
 /// Needs range_m, x_m, y_m, z_m, valid; uses noisy when present (noisy cells never join). Throws
 /// Error::usage for invalid options or a grid without those channels.
 SegmentResult segment(Grid& grid, const SegmentOptions& options);
+
+/// The report's sections (SPEC §4.1) in mm: {"segmentation": {"method", "segments"},
+/// "objects": [{"id", "environment", "points", "bbox_min_mm", "bbox_max_mm",
+/// "plane": {"normal", "offset_mm", "rms_mm"}, "shape"}...]}. A plane without a fit (fewer than
+/// three points) has a zero normal and rms_mm null.
+nlohmann::ordered_json segment_report(const SegmentResult& result);
 
 }  // namespace helix::process

@@ -324,3 +324,30 @@ TEST(SegmentOptionsTable, DescribesEveryParameterWithItsDefault) {
 
 }  // namespace
 }  // namespace helix::process
+
+namespace helix::process {
+namespace {
+
+TEST(SegmentReport, SectionsInMillimetresAsSpecified) {
+  Grid g = synth_grid(step_scene(), 40, 120, -30.0, -10.0, 0.5, 0.002);
+  const SegmentResult r = segment(g, SegmentOptions{});
+  const auto j = segment_report(r);
+  EXPECT_EQ(j.at("segmentation").at("method"), "constant");
+  EXPECT_EQ(j.at("segmentation").at("segments"), r.segments);
+  ASSERT_EQ(j.at("objects").size(), 2u);
+  const auto& o = j.at("objects")[0];
+  for (const char* key :
+       {"id", "environment", "points", "bbox_min_mm", "bbox_max_mm", "plane", "shape"})
+    EXPECT_TRUE(o.contains(key)) << key;
+  EXPECT_EQ(o.at("id"), 0);
+  EXPECT_EQ(o.at("points"), r.objects[0].points);
+  EXPECT_NEAR(o.at("bbox_min_mm")[0].get<double>(), 1000 * r.objects[0].bbox_min_m[0], 1e-3);
+  EXPECT_NEAR(o.at("plane").at("offset_mm").get<double>(), 1000 * r.objects[0].plane.offset_m,
+              1e-3);
+  EXPECT_NEAR(o.at("plane").at("rms_mm").get<double>(), 1000 * r.objects[0].plane.rms_m, 1e-3);
+  EXPECT_EQ(o.at("plane").at("normal").size(), 3u);
+  EXPECT_EQ(o.at("shape"), "plane");
+}
+
+}  // namespace
+}  // namespace helix::process
