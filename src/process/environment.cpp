@@ -1,7 +1,8 @@
 // The environment apart from the objects (SPEC §4): a floor, wall or ceiling is a plane longer than
-// any object, found by RANSAC over the whole scan; only the connected parts of its inliers that
-// are not thin strips (another surface crossing the plane) are claimed, so an object standing on
-// the floor loses only its bottom few centimetres to the floor and becomes its own component.
+// any object, found by RANSAC over the whole scan. Its size is measured over the connected parts
+// of its inliers that are not thin strips (where the plane merely crosses another surface); once
+// it is environment it claims every inlier, so an object standing on the floor loses only its
+// bottom few centimetres to the floor and becomes its own component.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <random>
@@ -16,6 +17,7 @@ namespace {
 
 constexpr int kHypotheses = 400;
 constexpr std::size_t kScoreSample = 4000;
+constexpr std::size_t kExtentSample = 20000;  // quantiles of the extent from at most this many
 
 struct Plane {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -160,26 +162,32 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       }
       parts[static_cast<std::size_t>(part_of[root])].add(c.point(k));
     }
+    std::vector<std::uint8_t> part_kept(parts.size());
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      part_kept[i] = parts[i].count() >= min_piece && parts[i].in_plane_sigma_m()[1] >= tol;
     auto kept = [&](std::uint32_t k) {
       const std::uint32_t root = uf.find(k);
-      const PlaneAccumulator& part = parts[static_cast<std::size_t>(part_of[root])];
-      return root == largest || (part.count() >= min_piece && part.in_plane_sigma_m()[1] >= tol);
+      return root == largest || part_kept[static_cast<std::size_t>(part_of[root])];
     };
-    std::vector<Eigen::Vector3d> kept_points;
+    std::vector<std::uint32_t> kept_cells;
     for (const std::uint32_t k : candidates)
-      if (inlier[k] && kept(k)) kept_points.push_back(c.point(k));
+      if (inlier[k] && kept(k)) kept_cells.push_back(k);
+    std::vector<Eigen::Vector3d> kept_points;
+    const std::size_t stride = kept_cells.size() / kExtentSample + 1;
+    for (std::size_t i = 0; i < kept_cells.size(); i += stride)
+      kept_points.push_back(c.point(kept_cells[i]));
     // Its extent over every kept part: an object before a wall cuts the wall in two.
     const Eigen::Vector2d extent = robust_extent_m(kept_points);
     const bool environment = largest_size >= min_piece && extent[0] >= o.env_min_extent_m;
     const auto id = static_cast<std::int32_t>(planes.size());
     for (const std::uint32_t k : candidates) {
       if (!inlier[k]) continue;
-      if (kept(k)) {
-        if (environment)
-          env[k] = id;
-        else
-          tried[k] = 1;  // an object's plane: look elsewhere next time
-      }
+      // An environment plane claims all its points: the strips only mislead the size test, and a
+      // short arc of floor between two objects is floor too. An object's plane is left alone.
+      if (environment)
+        env[k] = id;
+      else if (kept(k))
+        tried[k] = 1;  // look elsewhere next time
       inlier[k] = 0;
     }
     if (!environment) continue;
