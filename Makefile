@@ -7,7 +7,7 @@ ASAN := build/asan
 FUZZ_SECONDS ?= 5
 BIN := $(RELEASE)/src/cli/helixscan
 
-.PHONY: deps build asan-build test test-release test-asan fuzz demo bench clean
+.PHONY: deps build asan-build test test-release test-asan fuzz demo bench bench-peers clean
 
 deps:
 	@scripts/install-deps.sh
@@ -40,6 +40,14 @@ demo: build
 
 bench: build
 	@scripts/run-benchmarks.sh $(RELEASE)
+
+# The peer benchmarks (issue 4): PCL's OrganizedFastMesh against our triangulation on the same
+# 1 M-cell grid, one core, medians of 5 repetitions.
+bench-peers: deps
+	@scripts/install-peers.sh
+	@cmake --preset release $(WERROR) -DHELIX_BENCH_PEERS=ON >/dev/null
+	@cmake --build --preset release -j $(JOBS) --target bench_triangulate_pcl
+	@$(RELEASE)/bench/bench_triangulate_pcl --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 clean:
 	rm -rf build out

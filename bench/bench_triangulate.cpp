@@ -167,3 +167,5 @@ BENCHMARK(BM_PclOrganizedFastMesh)->Unit(benchmark::kMillisecond)->UseRealTime()
 #endif
 
 }  // namespace
+
+BENCHMARK_MAIN();

@@ -85,20 +85,73 @@ Inputs inputs(const Grid& grid) {
 
 using Triangle = std::array<std::uint32_t, 3>;
 
-/// Triangles of the cells of rows [row_begin, row_end), as grid indices.
+constexpr std::uint8_t kUpper = 1;  ///< (i,j)–(i,j+s)–(i+1,j+s) is made
+constexpr std::uint8_t kLower = 2;  ///< (i,j)–(i+1,j+s)–(i+1,j) is made
+constexpr std::uint8_t kUsed = 4;   ///< the cell is a vertex
+
+/// The cells of one grid cell's two triangles.
+struct Quad {
+  std::size_t k, kr, kd, kdr;
+  std::size_t row_r;  ///< tour of kr (the next one across the helix seam)
+};
+
+/// Decides and writes the triangles of the cells of whole rows.
 class RowMesher {
  public:
   RowMesher(const Grid& g, const Inputs& in, const std::vector<RowFactors>& f, std::size_t s)
       : g_(g), in_(in), f_(f), s_(s), cols_(g.cols()), size_(g.size()) {}
 
-  void run(std::size_t row_begin, std::size_t row_end, std::vector<Triangle>& out) const {
-    for (std::size_t i = row_begin; i < row_end; ++i) {
-      const std::size_t base = i * cols_;
-      for (std::size_t j = 0; j < cols_; j += s_) cell(i, base + j, j, out);
-    }
+  /// Pass 1: kUpper/kLower of every sampled cell of rows [row_begin, row_end) into `code`;
+  /// returns the number of triangles.
+  std::size_t decide(std::size_t row_begin, std::size_t row_end, std::uint8_t* code) const {
+    std::size_t n = 0;
+    for (std::size_t i = row_begin; i < row_end; ++i)
+      for (std::size_t j = 0; j < cols_; j += s_) {
+        const std::uint8_t c = decide(quad(i, j), i);
+        code[i * cols_ + j] = c;
+        n += (c & kUpper) + (c >> 1);
+      }
+    return n;
+  }
+
+  /// Marks the cells the triangles of cell (i, j) use.
+  void mark(std::size_t i, std::size_t j, std::uint8_t* code) const {
+    const Quad q = quad(i, j);
+    const std::uint8_t c = code[q.k];
+    if (c & (kUpper | kLower)) code[q.k] |= kUsed, code[q.kdr] |= kUsed;
+    if (c & kUpper) code[q.kr] |= kUsed;
+    if (c & kLower) code[q.kd] |= kUsed;
+  }
+
+  /// Pass 2: the triangles of rows [row_begin, row_end) as vertex indices, from `out` on.
+  void write(std::size_t row_begin, std::size_t row_end, const std::uint8_t* code,
+             const std::uint32_t* vertex_of, Triangle* out) const {
+    for (std::size_t i = row_begin; i < row_end; ++i)
+      for (std::size_t j = 0; j < cols_; j += s_) {
+        const std::size_t k = i * cols_ + j;
+        if (!(code[k] & (kUpper | kLower))) continue;
+        const Quad q = quad(i, j);
+        if (code[k] & kUpper) *out++ = oriented(q.k, q.kr, q.kdr, vertex_of);
+        if (code[k] & kLower) *out++ = oriented(q.k, q.kdr, q.kd, vertex_of);
+      }
   }
 
  private:
+  Quad quad(std::size_t i, std::size_t j) const {
+    Quad q{i * cols_ + j, npos, 0, npos, i};
+    // Horizontal neighbour: within the tour, or across the helix seam to the next tour's first
+    // sampled cell (k+s when s divides the columns).
+    if (j + s_ < cols_) {
+      q.kr = q.k + s_;
+    } else if (g_.is_helix() && q.k + cols_ - j < size_) {
+      q.kr = q.k + cols_ - j;
+      q.row_r = i + 1;
+    }
+    q.kd = q.k + cols_;  // the caller keeps i + 1 < rows
+    if (q.kr != npos && q.kr + cols_ < size_) q.kdr = q.kr + cols_;
+    return q;
+  }
+
   bool usable(std::size_t k) const { return in_.valid[k] && (in_.noisy.empty() || !in_.noisy[k]); }
 
   // Eqs. 3.32–3.34: the threshold grows with the range of the edge's first point.
@@ -108,7 +161,16 @@ class RowMesher {
     return dx * dx + dy * dy + dz * dz < t * t;
   }
 
-  void emit(std::size_t a, std::size_t b, std::size_t c, std::vector<Triangle>& out) const {
+  std::uint8_t decide(const Quad& q, std::size_t i) const {
+    if (q.kdr == npos || !usable(q.k) || !usable(q.kdr) || !edge(q.k, q.kdr, f_[i].d)) return 0;
+    std::uint8_t c = 0;  // the diagonal is shared by both triangles
+    if (usable(q.kr) && edge(q.k, q.kr, f_[i].h) && edge(q.kr, q.kdr, f_[q.row_r].v)) c |= kUpper;
+    if (usable(q.kd) && edge(q.k, q.kd, f_[i].v) && edge(q.kd, q.kdr, f_[i + 1].h)) c |= kLower;
+    return c;
+  }
+
+  Triangle oriented(std::size_t a, std::size_t b, std::size_t c,
+                    const std::uint32_t* vertex_of) const {
     // Counter-clockwise seen from the sensor: the normal points back at the origin.
     const double ux = in_.x[b] - in_.x[a], uy = in_.y[b] - in_.y[a], uz = in_.z[b] - in_.z[a];
     const double vx = in_.x[c] - in_.x[a], vy = in_.y[c] - in_.y[a], vz = in_.z[c] - in_.z[a];
@@ -117,26 +179,7 @@ class RowMesher {
                           ny * (in_.y[a] + in_.y[b] + in_.y[c]) +
                           nz * (in_.z[a] + in_.z[b] + in_.z[c]);
     if (facing > 0) std::swap(b, c);
-    out.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
-                   static_cast<std::uint32_t>(c)});
-  }
-
-  void cell(std::size_t i, std::size_t k, std::size_t j, std::vector<Triangle>& out) const {
-    if (!usable(k)) return;
-    // Horizontal neighbour: within the tour, or across the helix seam to the next tour's first
-    // sampled cell (k+s when s divides the columns).
-    std::size_t kr = npos, row_r = i;
-    if (j + s_ < cols_) {
-      kr = k + s_;
-    } else if (g_.is_helix() && k + cols_ - j < size_) {
-      kr = k + cols_ - j;
-      row_r = i + 1;
-    }
-    const std::size_t kd = k + cols_;  // the caller keeps i + 1 < rows
-    const std::size_t kdr = kr != npos && kr + cols_ < size_ ? kr + cols_ : npos;
-    if (kdr == npos || !usable(kdr) || !edge(k, kdr, f_[i].d)) return;  // shared diagonal
-    if (usable(kr) && edge(k, kr, f_[i].h) && edge(kr, kdr, f_[row_r].v)) emit(k, kr, kdr, out);
-    if (usable(kd) && edge(k, kd, f_[i].v) && edge(kd, kdr, f_[i + 1].h)) emit(k, kdr, kd, out);
+    return {vertex_of[a], vertex_of[b], vertex_of[c]};
   }
 
   const Grid& g_;
@@ -158,36 +201,44 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
   Mesh mesh;
   if (grid.rows() < 2) return mesh;
 
-  // Rows in fixed blocks meshed in parallel, joined in block order: the same mesh for any
-  // number of threads.
+  // Two passes over rows in fixed blocks (parallel with TBB): decide every cell's triangles, then
+  // write them at their block's offset — exact sizes, no growing or joining of vectors (fresh
+  // pages dominate the cost otherwise), and the same mesh for any thread count.
   const RowMesher mesher(grid, in, factors, static_cast<std::size_t>(options.stepsize));
-  const std::size_t rows = grid.rows() - 1;
+  const std::size_t rows = grid.rows() - 1, cols = grid.cols(),
+                    s = static_cast<std::size_t>(options.stepsize);
   const std::size_t block_rows =
-      std::max<std::size_t>(1, (1u << 16) / std::max<std::size_t>(1, grid.cols()));
+      std::max<std::size_t>(1, (1u << 16) / std::max<std::size_t>(1, cols));
   const std::size_t blocks = (rows + block_rows - 1) / block_rows;
-  std::vector<std::vector<Triangle>> parts(blocks);
+  auto block_end = [&](std::size_t b) { return std::min(rows, (b + 1) * block_rows); };
+  std::vector<std::uint8_t> code(grid.size(), 0);
+  std::vector<std::size_t> offset(blocks + 1, 0);
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    mesher.run(b * block_rows, std::min(rows, (b + 1) * block_rows), parts[b]);
+    offset[b + 1] = mesher.decide(b * block_rows, block_end(b), code.data());
   });
-  std::size_t total = 0;
-  for (const auto& p : parts) total += p.size();
-  mesh.triangles.reserve(total);
-  for (const auto& p : parts) mesh.triangles.insert(mesh.triangles.end(), p.begin(), p.end());
+  for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
 
   // Vertices: only the cells a triangle uses, in grid order.
-  std::vector<std::uint32_t> vertex_of(grid.size(), 0);
-  for (const Triangle& t : mesh.triangles)
-    for (const std::uint32_t k : t) vertex_of[k] = 1;
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = 0; j < cols; j += s) mesher.mark(i, j, code.data());
+  std::vector<std::uint32_t> vertex_of(grid.size());
   std::uint32_t n = 0;
+  for (std::size_t k = 0; k < grid.size(); ++k)
+    if (code[k] & kUsed) vertex_of[k] = n++;
+  mesh.vertex_cell.reserve(n);
+  mesh.vertices_m.reserve(n);
   for (std::size_t k = 0; k < grid.size(); ++k) {
-    if (!vertex_of[k]) continue;
-    vertex_of[k] = n++;
+    if (!(code[k] & kUsed)) continue;
     mesh.vertex_cell.push_back(static_cast<std::uint32_t>(k));
     mesh.vertices_m.push_back(
         {static_cast<float>(in.x[k]), static_cast<float>(in.y[k]), static_cast<float>(in.z[k])});
   }
-  for (Triangle& t : mesh.triangles)
-    for (std::uint32_t& k : t) k = vertex_of[k];
+
+  mesh.triangles.resize(offset[blocks]);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    mesher.write(b * block_rows, block_end(b), code.data(), vertex_of.data(),
+                 mesh.triangles.data() + offset[b]);
+  });
   return mesh;
 }
 
