@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 namespace helix::process {
@@ -21,6 +22,10 @@ const ParamTable<TriangulateOptions>& TriangulateOptions::params() {
            "vertical threshold constant (Eq. 3.33)");
     t.real("diaconst", "diaconst", "", &TriangulateOptions::diaconst, 0, 1e6,
            "diagonal threshold constant (Eq. 3.34)");
+    t.real("min_edge_angle_deg", "min-edge-angle", "deg", &TriangulateOptions::min_edge_angle_deg,
+           0, 45,
+           "an edge closer than this to its beam is a depth jump, never meshed (0 = the thesis' "
+           "thresholds alone)");
     return t;
   }();
   return table;
@@ -98,8 +103,15 @@ struct Quad {
 /// Decides and writes the triangles of the cells of whole rows.
 class RowMesher {
  public:
-  RowMesher(const Grid& g, const Inputs& in, const std::vector<RowFactors>& f, std::size_t s)
-      : g_(g), in_(in), f_(f), s_(s), cols_(g.cols()), size_(g.size()) {}
+  RowMesher(const Grid& g, const Inputs& in, const std::vector<RowFactors>& f, std::size_t s,
+            double min_edge_angle_rad)
+      : g_(g),
+        in_(in),
+        f_(f),
+        s_(s),
+        cols_(g.cols()),
+        size_(g.size()),
+        sin2_min_(std::sin(min_edge_angle_rad) * std::sin(min_edge_angle_rad)) {}
 
   /// Pass 1: kUpper/kLower of every sampled cell of rows [row_begin, row_end) into `code`;
   /// returns the number of triangles.
@@ -154,11 +166,18 @@ class RowMesher {
 
   bool usable(std::size_t k) const { return in_.valid[k] && (in_.noisy.empty() || !in_.noisy[k]); }
 
-  // Eqs. 3.32–3.34: the threshold grows with the range of the edge's first point.
+  // Eqs. 3.32–3.34: the threshold grows with the range of the edge's first point. Beyond the
+  // thesis, an edge within min_edge_angle of the beam (through its midpoint) runs along the line of
+  // sight: a depth jump, or a surface at such grazing incidence that its points are unreliable —
+  // the thresholds alone let it through where a tour's mean vertical spacing is inflated by jumps.
   bool edge(std::size_t a, std::size_t b, double factor) const {
     const double dx = in_.x[a] - in_.x[b], dy = in_.y[a] - in_.y[b], dz = in_.z[a] - in_.z[b];
-    const double t = factor * in_.range[a];
-    return dx * dx + dy * dy + dz * dz < t * t;
+    const double t = factor * in_.range[a], d2 = dx * dx + dy * dy + dz * dz;
+    if (!(d2 < t * t)) return false;
+    if (sin2_min_ == 0) return true;
+    const double mx = in_.x[a] + in_.x[b], my = in_.y[a] + in_.y[b], mz = in_.z[a] + in_.z[b];
+    const double cx = dy * mz - dz * my, cy = dz * mx - dx * mz, cz = dx * my - dy * mx;
+    return cx * cx + cy * cy + cz * cz >= sin2_min_ * d2 * (mx * mx + my * my + mz * mz);
   }
 
   std::uint8_t decide(const Quad& q, std::size_t i) const {
@@ -186,6 +205,7 @@ class RowMesher {
   const Inputs& in_;
   const std::vector<RowFactors>& f_;
   const std::size_t s_, cols_, size_;
+  const double sin2_min_;  ///< sin² of the least angle between an edge and its beam
 };
 
 }  // namespace
@@ -204,7 +224,8 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
   // Two passes over rows in fixed blocks (parallel with TBB): decide every cell's triangles, then
   // write them at their block's offset — exact sizes, no growing or joining of vectors (fresh
   // pages dominate the cost otherwise), and the same mesh for any thread count.
-  const RowMesher mesher(grid, in, factors, static_cast<std::size_t>(options.stepsize));
+  const RowMesher mesher(grid, in, factors, static_cast<std::size_t>(options.stepsize),
+                         options.min_edge_angle_deg * std::numbers::pi / 180);
   const std::size_t rows = grid.rows() - 1, cols = grid.cols(),
                     s = static_cast<std::size_t>(options.stepsize);
   const std::size_t block_rows =

@@ -17,6 +17,9 @@ struct TriangulateOptions {
   double horconst = 1;  ///< Eq. 3.32 (the thesis also shows 1.5)
   double verconst = 1;  ///< Eq. 3.33 (the thesis also shows 1.2)
   double diaconst = 1;  ///< Eq. 3.34 (the thesis also shows 1.5)
+  /// Beyond the thesis: an edge closer than this to the beam through its midpoint is a depth
+  /// jump (or hopelessly grazing), never meshed. 0 = the thesis' thresholds alone.
+  double min_edge_angle_deg = 10;
 
   static const ParamTable<TriangulateOptions>& params();
 };
@@ -26,10 +29,12 @@ struct TriangulateOptions {
 /// cell along the helix: k+s when s divides the columns); other grids stay within the row.
 /// Invalid and noisy (channel `noisy`, when present) cells make no triangle. An edge a→b (a the
 /// earlier cell) is kept when |a−b| < resolution(tour of a) · range(a) / r̄(tour of a) · const, so
-/// an edge shared by two triangles is judged once. `res` comes from tour_resolutions with the
-/// same stepsize; a tour without an entry makes no triangle. Vertices are the used cells in grid
-/// order (Mesh::vertex_cell), triangles wind counter-clockwise seen from the sensor (origin).
-/// Throws Error::usage for invalid options, a tour in `res` outside the grid, missing x/y/z/valid.
+/// an edge shared by two triangles is judged once, and it makes an angle of at least
+/// min_edge_angle_deg with the beam through its midpoint (a depth jump runs along the beam). `res`
+/// comes from tour_resolutions with the same stepsize; a tour without an entry makes no triangle.
+/// Vertices are the used cells in grid order (Mesh::vertex_cell), triangles wind counter-clockwise
+/// seen from the sensor (origin). Throws Error::usage for invalid options, a tour in `res` outside
+/// the grid, missing x/y/z/valid.
 Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
                  const TriangulateOptions& options = {});
 

@@ -168,6 +168,22 @@ TEST(Triangulate, StepEdgeIsNeverBridgedAtAnyStepsize) {
   }
 }
 
+TEST(Triangulate, EdgesAlongTheBeamAreNotMeshed) {
+  // A wall seen at 82–85° of incidence (1.8–3.1 m away): with constants large enough for its
+  // spread-out points the thresholds keep it, but its horizontal edges run within 10° of the beams.
+  Lattice l;
+  l.rows = 10;
+  l.cols = 60;
+  l.col_step_rad = 0.001;
+  l.q1_start_rad = 0.08;
+  const Grid g = make_grid(l, test::plane({0, 0, 1}, 0.25));  // z = 0.25, beams nearly along x
+  TriangulateOptions o = options(1, 100);
+  o.min_edge_angle_deg = 0;  // the thesis' thresholds alone
+  EXPECT_EQ(mesh_of(g, o).triangle_count(), 2u * 9 * 59);
+  o.min_edge_angle_deg = 10;
+  EXPECT_EQ(mesh_of(g, o).triangle_count(), 0u);
+}
+
 TEST(Triangulate, CylinderIsMeshedOnItsSurface) {
   Lattice l;
   l.rows = 30;
@@ -283,7 +299,7 @@ TEST(Triangulate, SameMeshWithOneThreadOrMany) {
   const Mesh single = mesh_of(g, options(1, 1.2));
   EXPECT_EQ(many.triangles, single.triangles);
   EXPECT_EQ(many.vertex_cell, single.vertex_cell);
-  EXPECT_GT(many.triangle_count(), 100000u);
+  EXPECT_GT(many.triangle_count(), 50000u);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <set>
 
 #include "core/acquisition_params.hpp"
@@ -17,6 +18,7 @@
 #include "device/sim/scene/optics.hpp"
 #include "device/sim/sim_device.hpp"
 #include "io/organized_scan.hpp"
+#include "io/uos3d_reader.hpp"
 #include "process/noise.hpp"
 #include "process/preprocess.hpp"
 #include "process/resolution.hpp"
@@ -102,7 +104,7 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
     o.verconst = 1.5;
     const Mesh m = triangulate(g, tour_resolutions(g, s), o);
     std::map<std::string, std::size_t> on;
-    std::size_t across = 0;
+    std::size_t across = 0, at_boards = 0;
     for (const auto& t : m.triangles) {
       std::set<std::string> objects;
       bool unknown = false;
@@ -114,12 +116,24 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
       // The occlusion: a board in front of the room; the two boards touch along their edge.
       if (!unknown && objects.count("room") && objects.size() > 1) ++across;
       if (!unknown && objects.size() == 1) ++on[*objects.begin()];
-      // Independent of the labels: no triangle spans the ≥ 1.5 m between boards and walls.
-      EXPECT_LT(max_range_jump(g, m, t), 0.5) << GetParam() << " stepsize " << s;
+      // Mixed pixels have no single object: a triangle at a board spans no more than the board's
+      // own depth, never the ≥ 1.5 m back to the walls. (The floor seen at grazing incidence has
+      // legitimately long vertical edges, so this holds at the boards only.)
+      if (objects.count("board-a") || objects.count("board-b")) {
+        ++at_boards;
+        EXPECT_LT(max_range_jump(g, m, t), 0.5) << GetParam() << " stepsize " << s;
+      }
     }
     EXPECT_EQ(across, 0u) << GetParam() << " stepsize " << s;
-    EXPECT_GT(on["board-a"], s == 50 ? 2u : 100u) << GetParam() << " stepsize " << s;
-    EXPECT_GT(on["board-b"], s == 50 ? 2u : 100u) << GetParam() << " stepsize " << s;
+    EXPECT_GT(at_boards, 0u);
+    EXPECT_GT(on["board-a"], s == 50   ? 2u
+                             : s == 10 ? 40u
+                                       : 400u)
+        << GetParam() << " stepsize " << s;
+    EXPECT_GT(on["board-b"], s == 50   ? 2u
+                             : s == 10 ? 40u
+                                       : 400u)
+        << GetParam() << " stepsize " << s;
     EXPECT_GT(on["room"], on["board-a"]) << GetParam() << " stepsize " << s;
   }
 }
@@ -127,36 +141,49 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
 INSTANTIATE_TEST_SUITE_P(Edges, TwoBoards,
                          ::testing::Values("boards-45", "boards-60", "boards-90"));
 
+/// Edges of `m` longer than six times range × nominal beam spacing (+ 1 cm of range scatter).
+std::size_t long_edges(const Grid& g, const Mesh& m, int stepsize) {
+  const auto x = g.get<double>(channel::kXM), y = g.get<double>(channel::kYM),
+             z = g.get<double>(channel::kZM);
+  const double tilt = io::Uos3dOptions{}.tilt_step_deg * std::numbers::pi / 180;
+  const double along = stepsize * g.col_step_rad();
+  std::size_t n = 0;
+  for (const auto& t : m.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const std::size_t a = m.vertex_cell[t[static_cast<std::size_t>(e)]];
+      const std::size_t b = m.vertex_cell[t[static_cast<std::size_t>((e + 1) % 3)]];
+      const Eigen::Vector3d pa(x[a], y[a], z[a]), pb(x[b], y[b], z[b]);
+      // Beam spacing: the nominal angle between the two beams (0.5° along a line, 0.517° of tilt
+      // between lines); a surface at incidence θ spreads neighbours by r·angle / cos θ. Six
+      // times that (θ up to 80°) plus the 1 cm the scanner's ranges scatter; a bridged depth
+      // jump is decimetres to metres.
+      const bool same_line = a / g.cols() == b / g.cols();
+      const double beams =
+          same_line ? along : std::hypot(b % g.cols() != a % g.cols() ? along : 0.0, tilt);
+      n += (pa - pb).norm() > 6 * std::max(pa.norm(), pb.norm()) * beams + 0.01;
+    }
+  return n;
+}
+
 TEST(RealScans, Kurt3dMeshesNeverBridgeADepthDiscontinuity) {
   const std::string dir = std::string(HELIX_SHARED_DATA_DIR) + "/3dtk-kurt3d";
   for (const char* name : {"scan000.3d", "scan001.3d"}) {
     Grid g = io::read_organized_scan(dir + "/" + name);
-    NoiseOptions no;
-    mark_noise(g, tour_resolutions(g, 1), no);
-    const auto x = g.get<double>(channel::kXM), y = g.get<double>(channel::kYM),
-               z = g.get<double>(channel::kZM);
+    mark_noise(g, tour_resolutions(g, 1), NoiseOptions{});
     for (const int s : {1, 2}) {
       TriangulateOptions o;  // the thesis' Fig. 3.36 constants
       o.stepsize = s;
       o.horconst = 1.5;
       o.verconst = 1.2;
       o.diaconst = 1.5;
-      const Mesh m = triangulate(g, tour_resolutions(g, s), o);
+      const auto res = tour_resolutions(g, s);
+      const Mesh m = triangulate(g, res, o);
       ASSERT_GT(m.triangle_count(), 10000u) << name;
-      std::size_t long_edges = 0;
-      for (const auto& t : m.triangles)
-        for (int e = 0; e < 3; ++e) {
-          const std::size_t a = m.vertex_cell[t[static_cast<std::size_t>(e)]];
-          const std::size_t b = m.vertex_cell[t[static_cast<std::size_t>((e + 1) % 3)]];
-          const Eigen::Vector3d pa(x[a], y[a], z[a]), pb(x[b], y[b], z[b]);
-          // Beam spacing: the angle between the two beams; a surface seen at incidence θ spreads
-          // neighbours by r·angle/cos θ. Ten times that (θ up to 84°) is no surface any more.
-          const double beams =
-              std::acos(std::clamp(pa.normalized().dot(pb.normalized()), -1.0, 1.0));
-          const double bound = 10 * std::max(pa.norm(), pb.norm()) * beams;
-          long_edges += (pa - pb).norm() > bound;
-        }
-      EXPECT_EQ(long_edges, 0u) << name << " stepsize " << s;
+      EXPECT_EQ(long_edges(g, m, s), 0u) << name << " stepsize " << s;
+      // The thesis' thresholds alone do bridge some: a line's mean vertical spacing (Eq. 3.28)
+      // includes its depth jumps, so its threshold lets other jumps through.
+      o.min_edge_angle_deg = 0;
+      EXPECT_GT(long_edges(g, triangulate(g, res, o), s), 0u) << name << " stepsize " << s;
     }
   }
 }
