@@ -22,6 +22,7 @@
 #include "process/noise.hpp"
 #include "process/preprocess.hpp"
 #include "process/resolution.hpp"
+#include "process/sharp_edges.hpp"
 #include "process/triangulate.hpp"
 
 namespace helix::process {
@@ -135,6 +136,33 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
                                        : 400u)
         << GetParam() << " stepsize " << s;
     EXPECT_GT(on["room"], on["board-a"]) << GetParam() << " stepsize " << s;
+    if (s != 10) continue;
+
+    // Sharp edges (normals > 0.5 rad apart): along the boards' common edge (x ≈ 1.4 m, z ≈ 0),
+    // and hardly anywhere on the flat boards away from it.
+    Mesh marked = m;
+    mark_sharp_features(marked);
+    std::size_t crease = 0, flat = 0, flat_edges = 0;
+    auto board_cell = [&](std::uint32_t v) {
+      const std::string& obj = scan.cell_object[marked.vertex_cell[v]];
+      return obj == "board-a" || obj == "board-b";
+    };
+    auto near_crease = [&](std::uint32_t v) { return std::abs(marked.vertices_m[v][2]) < 0.06f; };
+    auto far_from_crease = [&](std::uint32_t v) {
+      return std::abs(marked.vertices_m[v][2]) > 0.1f;
+    };
+    for (const auto& e : marked.sharp_edges) {
+      if (board_cell(e[0]) && board_cell(e[1]) && near_crease(e[0]) && near_crease(e[1])) ++crease;
+      if (board_cell(e[0]) && board_cell(e[1]) && far_from_crease(e[0]) && far_from_crease(e[1]))
+        ++flat;
+    }
+    for (const auto& t : marked.triangles)
+      for (int e = 0; e < 3; ++e) {
+        const auto a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
+        flat_edges += board_cell(a) && board_cell(b) && far_from_crease(a) && far_from_crease(b);
+      }
+    EXPECT_GE(crease, 5u) << GetParam();  // the boards span ~10 tours
+    EXPECT_LT(flat * 20, flat_edges) << GetParam() << ": " << flat << " of " << flat_edges;
   }
 }
 
