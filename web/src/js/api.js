@@ -1,0 +1,70 @@
+// The JSON API client (docs/api.md): every request goes through here so the token, error messages
+// and binary geometry are handled once. A token given as ?token=… in the page URL is sent along.
+
+const token = new URLSearchParams(window.location.search).get('token');
+
+function withToken(path) {
+  if (!token) return path;
+  return path + (path.includes('?') ? '&' : '?') + 'token=' + encodeURIComponent(token);
+}
+
+function headers(extra = {}) {
+  return token ? { ...extra, Authorization: `Bearer ${token}` } : extra;
+}
+
+export class ApiError extends Error {
+  constructor(status, message, body) {
+    super(message);
+    this.status = status;
+    this.body = body;
+  }
+}
+
+async function check(response) {
+  if (response.ok) return response;
+  let body = null;
+  let message = `${response.status} ${response.statusText}`;
+  try {
+    body = await response.json();
+    message = body.error?.message || body.message || (typeof body.error === 'string' ? body.error : message);
+  } catch { /* not JSON */ }
+  throw new ApiError(response.status, message, body);
+}
+
+export async function getJson(path) {
+  const response = await check(await fetch(withToken(path), { headers: headers() }));
+  return response.json();
+}
+
+export async function postJson(path, body = {}) {
+  const response = await check(await fetch(withToken(path), {
+    method: 'POST', headers: headers({ 'Content-Type': 'application/json' }), body: JSON.stringify(body),
+  }));
+  const text = await response.text();
+  return text ? JSON.parse(text) : {};
+}
+
+export async function deleteJson(path) {
+  const response = await check(await fetch(withToken(path), { method: 'DELETE', headers: headers() }));
+  return response.json();
+}
+
+export async function getBinary(path) {
+  const response = await check(await fetch(withToken(path), { headers: headers() }));
+  return response.arrayBuffer();
+}
+
+/** A URL for links (downloads) and EventSource, which cannot send headers. */
+export function url(path) {
+  return withToken(path);
+}
+
+/** Server-Sent Events: calls onEvent(name, data) per event; returns the EventSource. */
+export function subscribe(path, names, onEvent, onError) {
+  const source = new EventSource(withToken(path));
+  for (const name of names) {
+    source.addEventListener(name, (event) => onEvent(name, event.data ? JSON.parse(event.data) : null));
+  }
+  if (onError) source.onerror = onError;
+  return source;
+}

@@ -1,0 +1,50 @@
+// Wires the panels of the one application (Fig. 2.15) together: device → measurements →
+// parameters → sampling → processing → view, plots and downloads; EXIT stops the server.
+import { getJson, postJson } from './api.js';
+import { el } from './dom.js';
+import { initDevicePanel } from './device-panel.js';
+import { initDownloadsPanel } from './downloads-panel.js';
+import { initManualPanel } from './manual-panel.js';
+import { initMeasurePanel } from './measure-panel.js';
+import { initObjectsPanel } from './objects-panel.js';
+import { initParamsPanel } from './params-panel.js';
+import { initPlotsPanel } from './plots-panel.js';
+import { initProcessPanel } from './process-panel.js';
+import { initReportPanel } from './report-panel.js';
+import { initSamplingPanel } from './sampling-panel.js';
+import { say } from './state.js';
+import { initTopViewPanel } from './topview-panel.js';
+import { initViewPanel } from './view-panel.js';
+
+const $ = (id) => document.getElementById(id);
+
+async function main() {
+  const info = await getJson('/api/info');
+  document.title = `helixscan ${info.version} — data acquisition and processing`;
+  initMeasurePanel($('measure-panel'));
+  initManualPanel($('manual-panel'), $('manual-toggle'));
+  initSamplingPanel($('sampling-panel'));
+  initObjectsPanel($('objects-panel'));
+  initReportPanel($('report-panel'));
+  initPlotsPanel($('plots-panel'));
+  initDownloadsPanel($('downloads-panel'));
+  initTopViewPanel($('topview-panel'));
+  const processing = await initProcessPanel($('process-panel'));
+  initViewPanel($('view-panel'), processing.triangulateTable);
+  await initParamsPanel($('params-panel'));
+  await initDevicePanel($('device-panel'));
+  $('exit-button').addEventListener('click', exit);
+  document.body.dataset.ready = 'true';
+  say(`ready · data directory ${info.data_dir}`);
+}
+
+async function exit() {
+  if (!window.confirm('Stop helixscan? A running acquisition is stopped and its recording finalised.')) return;
+  await postJson('/api/exit');
+  document.body.replaceChildren(el('div', { class: 'goodbye', id: 'goodbye' }, 'helixscan has stopped. You can close this tab.'));
+}
+
+main().catch((error) => {
+  say(`the page could not start: ${error.message}`, true);
+  document.body.dataset.ready = 'error';
+});

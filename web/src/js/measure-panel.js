@@ -1,0 +1,85 @@
+// Before sampling (2.4.2–2.4.5): sensor temperature with a wait-until-warm indicator, mirror speed,
+// scanner speed and approximate maximum range — each a button with its result.
+import { postJson } from './api.js';
+import { button, el, fmt } from './dom.js';
+import { emit, on, say, state } from './state.js';
+
+export function initMeasurePanel(panel) {
+  const temp = el('output', { id: 'measure-temperature' }, '—');
+  const warmth = el('span', { id: 'warm-indicator', class: 'hint' });
+  const warmBar = el('progress', { id: 'warm-progress', max: 1, value: 0, hidden: true });
+  const mirror = el('output', { id: 'measure-mirror-speed' }, '—');
+  const scanner = el('output', { id: 'measure-scanner-speed' }, '—');
+  const maxRange = el('output', { id: 'measure-max-range' }, '—');
+  let waiting = null;
+
+  const buttons = [
+    button('measure-temperature-button', 'Sensor temp.', () => run(measureTemperature)),
+    button('measure-wait-warm', 'Wait until warm', () => run(toggleWait)),
+    button('measure-mirror-button', 'Mirror speed', () => run(() => measure('mirror-speed'))),
+    button('measure-scanner-button', 'Scanner speed', () => run(() => measure('scanner-speed'))),
+    button('measure-max-range-button', 'Appr. max range', () => run(() => measure('max-range'))),
+  ];
+  const [tempButton, waitButton, mirrorButton, scannerButton, rangeButton] = buttons;
+  panel.append(
+    el('div', { class: 'result' }, tempButton, el('span', {}, temp, ' °C ', warmth)),
+    el('div', { class: 'row' }, waitButton, warmBar),
+    el('div', { class: 'result' }, mirrorButton, el('span', {}, mirror, ' °/min')),
+    el('div', { class: 'result' }, scannerButton, el('span', {}, scanner, ' °/s')),
+    el('div', { class: 'result' }, rangeButton, el('span', {}, maxRange)));
+
+  const setEnabled = (enabled) => { for (const b of buttons) b.disabled = !enabled; };
+  setEnabled(false);
+  on('device', (device) => setEnabled(Boolean(device)));
+  on('sampling', (running) => setEnabled(!running && Boolean(state.device)));
+
+  async function run(task) {
+    try { await task(); } catch (error) { say(error.message, true); }
+  }
+
+  function showTemperature(r) {
+    temp.textContent = fmt(r.temperature_c, 1);
+    warmth.textContent = r.warm ? `warm (set point ${fmt(r.set_point_c, 1)} °C)` : `warming up towards ${fmt(r.set_point_c, 1)} °C — wait before sampling`;
+    warmth.className = r.warm ? 'warm' : 'cold';
+    state.measured.temperature_c = r.temperature_c;
+    state.measured.warm = r.warm;
+  }
+
+  async function measureTemperature() {
+    const r = await postJson('/api/measure/temperature');
+    showTemperature(r);
+    emit('measured', state.measured);
+    return r;
+  }
+
+  // Polls the temperature every 2 s until the sensor reaches its set point (2.4.2: 10–15 min).
+  async function toggleWait() {
+    if (waiting) { clearInterval(waiting); waiting = null; waitButton.textContent = 'Wait until warm'; warmBar.hidden = true; return; }
+    const first = await measureTemperature();
+    if (first.warm) { say('sensor is warm'); return; }
+    const start = first.temperature_c;
+    warmBar.hidden = false;
+    waitButton.textContent = 'Stop waiting';
+    waiting = setInterval(async () => {
+      try {
+        const r = await measureTemperature();
+        warmBar.value = Math.max(0, Math.min(1, (r.temperature_c - start) / Math.max(0.1, r.set_point_c - start)));
+        if (r.warm) { clearInterval(waiting); waiting = null; waitButton.textContent = 'Wait until warm'; say('sensor is warm: sampling may start'); }
+      } catch (error) { say(error.message, true); }
+    }, 2000);
+  }
+
+  async function measure(what) {
+    say(`measuring ${what}…`);
+    const r = await postJson(`/api/measure/${what}`, {});
+    if (what === 'mirror-speed') { mirror.textContent = fmt(r.mirror_speed_deg_min, 1); state.measured.mirror_speed_deg_min = r.mirror_speed_deg_min; }
+    if (what === 'scanner-speed') { scanner.textContent = fmt(r.scanner_speed_deg_s, 1); state.measured.scanner_speed_deg_s = r.scanner_speed_deg_s; }
+    if (what === 'max-range') {
+      maxRange.textContent = `${fmt(r.max_range_m, 2)} m (suggested max-range filter ${fmt(r.suggested_max_range_m, 2)} m)`;
+      state.measured.max_range_m = r.max_range_m;
+      state.measured.suggested_max_range_m = r.suggested_max_range_m;
+    }
+    say(`${what} measured`);
+    emit('measured', state.measured);
+  }
+}

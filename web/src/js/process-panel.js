@@ -1,0 +1,74 @@
+// PROCESS DATA: the processing stages' parameters (stepsize, the three constants, noise method,
+// segmentation method and its parameters, line fitting), built from the server's tables, run on a
+// recording; the report goes to the other panels.
+import { getJson, postJson } from './api.js';
+import { button, clear, el } from './dom.js';
+import { buildForm } from './form.js';
+import { emit, on, say, state } from './state.js';
+
+const STAGES = [['triangulate', 'Triangulation (3.3.2.4)'], ['noise', 'Noisy points (3.3.2.2)'], ['segment', 'Segmentation (3.3.2.3)']];
+
+export async function initProcessPanel(panel) {
+  const tables = await getJson('/api/params');
+  const scanSelect = el('select', { id: 'process-scan', 'aria-label': 'recording to process' });
+  const run = button('process-data', 'PROCESS DATA', () => process().catch(fail), { class: 'primary', disabled: true });
+  panel.append(el('div', { class: 'row' }, el('label', { for: 'process-scan' }, 'Recording'), scanSelect));
+  const forms = {};
+  for (const [stage, title] of STAGES) {
+    if (!tables[stage]) continue;
+    const box = el('div', { id: `process-${stage}` });
+    panel.append(el('h3', {}, title), box);
+    forms[stage] = buildForm(box, tables[stage], `proc-${stage}`);
+  }
+  const lineFit = el('input', { id: 'proc-line-fit', type: 'checkbox' });
+  let lineForm = null;
+  if (tables.line_fit) {
+    const box = el('div', { id: 'process-line_fit' });
+    panel.append(el('h3', {}, 'Line fitting (3.3.2.5)'), el('div', { class: 'row' }, el('label', {}, lineFit, ' fit lines per object and tour, project and re-mesh')), box);
+    lineForm = buildForm(box, tables.line_fit, 'proc-line_fit');
+  }
+  const timing = el('div', { id: 'process-status', class: 'hint' });
+  panel.append(el('div', { class: 'row' }, run), timing);
+
+  function fail(error) {
+    say(error.message, true);
+    const where = error.body?.error?.where;
+    if (where) for (const form of Object.values(forms)) form.markInvalid(where, error.message);
+    run.disabled = !scanSelect.value;
+  }
+
+  async function refreshScans(select) {
+    const { scans } = await getJson('/api/scans');
+    const previous = select ?? scanSelect.value;
+    clear(scanSelect);
+    for (const s of scans.filter((x) => x.recording)) {
+      scanSelect.append(el('option', { value: s.id }, `${s.id}${s.processed ? ' (processed)' : ''}`));
+    }
+    if (previous && [...scanSelect.options].some((o) => o.value === previous)) scanSelect.value = previous;
+    run.disabled = !scanSelect.value || state.sampling;
+  }
+
+  async function process() {
+    const scan = scanSelect.value;
+    if (!scan) throw new Error('no recording to process: start sampling first');
+    const body = {};
+    for (const [stage, form] of Object.entries(forms)) { form.clearInvalid(); body[stage] = form.values(); }
+    if (lineForm) body.line_fit = lineFit.checked ? lineForm.values() : false;
+    run.disabled = true;
+    say(`processing ${scan}…`);
+    const t0 = performance.now();
+    const report = await postJson(`/api/scans/${encodeURIComponent(scan)}/process`, body);
+    run.disabled = false;
+    timing.textContent = `processed in ${Math.round(performance.now() - t0)} ms: ${report.preprocess?.points ?? '?'} points, ` +
+      `${report.objects?.length ?? 0} objects, ${report.mesh?.triangles ?? 0} triangles`;
+    state.result = { scan, report, lineFit: Boolean(body.line_fit), triangulate: body.triangulate };
+    say(`processed ${scan}`);
+    emit('processed', state.result);
+    refreshScans(scan).catch(() => {});
+  }
+
+  on('recorded', ({ scan }) => refreshScans(scan).catch(fail));
+  on('sampling', (running) => { run.disabled = running || !scanSelect.value; });
+  await refreshScans();
+  return { forms, triangulateTable: tables.triangulate };
+}

@@ -1,0 +1,22 @@
+// The processing report (helixscan.report/1, SPEC §4.1): the headline numbers and the full JSON.
+import { el, fmt } from './dom.js';
+import { on } from './state.js';
+
+export function initReportPanel(panel) {
+  const summary = el('div', { id: 'report-summary' });
+  const raw = el('pre', { id: 'report-json', class: 'report' });
+  panel.append(summary, el('details', {}, el('summary', {}, 'report.json'), raw));
+  on('processed', ({ report }) => {
+    const p = report.preprocess || {};
+    const rows = [
+      ['input', `${report.input?.path ?? '—'} (${report.input?.format ?? '?'}, ${fmt(report.input?.samples)} samples)`],
+      ['preprocess', `${fmt(p.jumps)} jumps (largest ${fmt(p.max_jump_counts)} counts) · ${fmt(p.averaged_from_samples)} samples → ${fmt(p.points)} points in ${fmt(p.tours)} tours`],
+      ['noise', `${report.noise?.method ?? '—'}: ${fmt(report.noise?.noisy_points)} noisy points`],
+      ['segmentation', `${report.segmentation?.method ?? '—'}: ${fmt(report.segmentation?.segments)} segments, ${fmt(report.objects?.length ?? 0)} objects`],
+      ['mesh', `stepsize ${report.mesh?.stepsize ?? '—'}: ${fmt(report.mesh?.vertices)} vertices, ${fmt(report.mesh?.triangles)} triangles`],
+      ['timing', Object.entries(report.timing_ms || {}).map(([k, v]) => `${k} ${fmt(v, 1)} ms`).join(' · ')],
+    ];
+    summary.replaceChildren(...rows.map(([k, v]) => el('div', { class: 'result' }, el('span', {}, k), el('span', { id: `report-${k}` }, v))));
+    raw.textContent = JSON.stringify(report, null, 2);
+  });
+}
