@@ -10,7 +10,13 @@ packages=(
   libeigen3-dev libnanoflann-dev libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   zlib1g-dev liblzf-dev
+  chromium
 )
+# The web UI's build step and browser tests run on Node.js; a machine that has it from elsewhere
+# (with its own npm) keeps it, one without gets Debian's.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -2,11 +2,11 @@
 // No bundler: the page is plain ES modules and an import map, so "build" is a copy. The vendor
 // files come only from node_modules (pinned by package-lock.json), never from a CDN.
 import { cpSync, existsSync, mkdirSync, rmSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const web = join(dirname(fileURLToPath(import.meta.url)), '..');
-const dist = process.argv[2] ? join(process.cwd(), process.argv[2]) : join(web, 'dist');
+const dist = process.argv[2] ? resolve(process.argv[2]) : join(web, 'dist');
 const nm = join(web, 'node_modules');
 
 // [source under node_modules, destination under dist/vendor]

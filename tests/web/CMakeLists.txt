@@ -1,0 +1,13 @@
+# Browser tests of the page (web/tests/*.test.mjs): node's test runner drives Debian's chromium
+# headless through playwright-core against a real `helixscan serve`. scripts/install-deps.sh
+# installs chromium, Node.js and the npm packages; a missing one fails the test, it is not skipped.
+find_program(HELIX_NODE node)
+if(NOT HELIX_NODE)
+  set(HELIX_NODE node)
+endif()
+add_test(NAME web_ui
+  COMMAND ${HELIX_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/web/tests/ui.test.mjs
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+set_tests_properties(web_ui PROPERTIES
+  ENVIRONMENT "HELIXSCAN_BIN=$<TARGET_FILE:helixscan>;HELIX_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
+  TIMEOUT 400 RUN_SERIAL TRUE)
