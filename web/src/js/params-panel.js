@@ -52,10 +52,11 @@ export async function initParamsPanel(panel) {
       const answer = await postJson('/api/plan', values);
       form.clearInvalid();
       error.textContent = '';
-      state.params = { ...values, ...(auto.checked ? { sampling_time_s: answer.plan.sampling_time_s } : {}) };
+      const suggested = suggestedTime(answer.plan);
+      state.params = { ...values, ...(auto.checked ? { sampling_time_s: suggested } : {}) };
       state.plan = answer.plan;
       state.planValid = true;
-      if (auto.checked && answer.plan.sampling_time_s !== undefined) form.set('sampling_time_s', round(answer.plan.sampling_time_s, 3));
+      if (auto.checked && suggested !== undefined) form.set('sampling_time_s', round(suggested, 3));
       showPlan(answer.plan);
       emit('plan', answer.plan);
       return answer.plan;
@@ -79,14 +80,15 @@ export async function initParamsPanel(panel) {
     }
     hint('buffer_size_samples')?.replaceChildren(`thesis bound ${fmt(plan.buffer_size_thesis)} · helixscan needs ${fmt(plan.buffer_size_needed)} `,
       useButton('buffer_size_samples', 'use', plan.buffer_size_needed));
-    hint('callback_threshold_samples')?.replaceChildren('≤ buffer size; the remainder is always flushed');
+    hint('callback_threshold_samples')?.replaceChildren(`≤ buffer size; a block every ${fmt(1000 * (plan.callback_interval_s ?? NaN), 0)} ms; the remainder is always flushed`);
     const suggested = state.measured.suggested_max_range_m;
     hint('max_range_m')?.replaceChildren(...(suggested !== undefined
       ? [`measured max ${fmt(state.measured.max_range_m, 2)} m → suggest ${fmt(suggested, 2)} `, useButton('max_range_m', 'use', round(suggested, 2))]
       : ['measure "Appr. max range" for a suggestion']));
     hint('min_range_m')?.replaceChildren('below max range');
     hint('vertical_range_deg')?.replaceChildren(`${fmt(plan.expected_tours, 1)} tours × ${fmt(plan.points_per_tour, 0)} points`);
-    hint('sampling_time_s')?.replaceChildren(`suggested ${fmt(plan.sampling_time_s, 1)} s (appr. sampling time)`);
+    hint('sampling_time_s')?.replaceChildren(`appr. sampling time ${fmt(suggestedTime(plan), 1)} s` +
+      (plan.swept_elevation_deg !== undefined ? ` · sweeps ${fmt(plan.swept_elevation_deg, 1)}° of elevation` : ''));
     hint('scanner_speed_deg_s')?.replaceChildren(state.measured.scanner_speed_deg_s !== undefined ? 'measured' : 'typical 350–620 °/s');
     hint('mirror_speed_deg_min')?.replaceChildren(state.measured.mirror_speed_deg_min !== undefined ? 'measured' : 'typical 90–100 °/min');
     warnings.replaceChildren(...(plan.warnings || []).map((w) => el('li', {}, w)));
@@ -107,6 +109,11 @@ export async function initParamsPanel(panel) {
 
   await validate();
   return { form, validate, setAuto(v) { auto.checked = v; auto.dispatchEvent(new Event('change')); } };
+}
+
+/** Vertical range / (2 × mirror speed) (2.4.10): the planner's suggestion, whatever time is set. */
+export function suggestedTime(plan) {
+  return plan.sampling_time_for_range_s ?? plan.sampling_time_s;
 }
 
 function rank(key) {

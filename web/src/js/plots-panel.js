@@ -12,6 +12,16 @@ export function initPlotsPanel(panel) {
   const hist = box('plot-range-histogram');
   panel.append(el('div', { class: 'plots' }, jumps, fill, res, hist));
 
+  // Live while sampling (from the progress events, redrawn at most once a second), then replaced
+  // by the server's full 250 ms history when the acquisition ends.
+  let live = { t: [], f: [], drawn: 0 };
+  on('sampling-start', () => { live = { t: [], f: [], drawn: 0 }; });
+  on('stats', (s) => {
+    if (live.t.length && (s.elapsed_s || 0) <= live.t[live.t.length - 1]) return;  // uPlot needs rising x
+    live.t.push(s.elapsed_s || 0);
+    live.f.push(100 * (s.buffer_fill || 0));
+    if (performance.now() - live.drawn > 1000) { live.drawn = performance.now(); plotBufferFill(fill, live.t, live.f); }
+  });
   on('history', (h) => plotBufferFill(fill, h.elapsed_s, h.buffer_fill.map((f) => 100 * f)));
   on('processed', ({ report }) => {
     plotJumps(jumps, report.preprocess?.jump_positions || [], report.input?.samples || 0);

@@ -62,7 +62,7 @@ export function initSamplingPanel(panel) {
   function listen() {
     source?.close();
     source = subscribe('/api/acquisition/events', ['stats', 'tour', 'finished', 'error'], (name, data) => {
-      if (name === 'stats') showStats(data.stats);
+      if (name === 'stats') { showStats(data.stats); emit('stats', data.stats); }
       else if (name === 'tour') addTour(data).catch(fail);
       else if (name === 'finished') finish(data).catch(fail);
       else if (name === 'error' && data) {
@@ -82,6 +82,7 @@ export function initSamplingPanel(panel) {
     if (!state.planValid) throw new Error('fix the parameters first');
     preview.clear();
     shownTours.clear();
+    emit('sampling-start');
     framed = false;
     summary.textContent = '';
     const started = await postJson('/api/acquisition', { params: state.params });
@@ -109,4 +110,12 @@ export function initSamplingPanel(panel) {
     source = null;
     getJson('/api/acquisition/history').then((h) => emit('history', h)).catch(() => {});
   }
+
+  // A reloaded page re-attaches to an acquisition still running (the stream replays its tours).
+  getJson('/api/acquisition').then((a) => {
+    if (!a.stats?.running) return;
+    state.recording = a.scan;
+    setSampling(true);
+    listen();
+  }).catch(() => { /* 404: nothing started since the server started */ });
 }

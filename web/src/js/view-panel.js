@@ -31,6 +31,8 @@ export function initViewPanel(panel, triangulateTable) {
   let points = null;
   let mesh = null;
   let timer = null;
+  let inFlight = null;  // one re-mesh at a time; a change made meanwhile re-meshes once more after it
+  let again = false;
 
   function fail(error) { say(error.message, true); }
 
@@ -80,6 +82,14 @@ export function initViewPanel(panel, triangulateTable) {
   }
 
   async function remeshNow() {
+    clearTimeout(timer);
+    if (inFlight) { again = true; return inFlight; }
+    inFlight = remeshOnce().finally(() => { inFlight = null; });
+    await inFlight;
+    if (again) { again = false; await remeshNow(); }
+  }
+
+  async function remeshOnce() {
     if (!state.result || !meshForm) return;
     meshForm.clearInvalid();
     const scan = encodeURIComponent(state.result.scan);
