@@ -44,6 +44,7 @@ foreach(layer core io device acquire process web cli)
 endforeach()
 
 add_subdirectory(tools)
+add_subdirectory(web)  # the page's assets (web/dist) for `helixscan serve`
 
 if(HELIX_BUILD_TESTS)
   enable_testing()
