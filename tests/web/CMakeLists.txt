@@ -1,3 +1,7 @@
+# The server in-process on an ephemeral port, driven with httplib::Client (docs/api.md).
+helix_test(test_web_security SOURCES test_web_security.cpp LIBS helix_web)
+helix_test(test_web_geometry SOURCES test_web_geometry.cpp LIBS helix_web)
+
 # Browser tests of the page (web/tests/*.test.mjs): node's test runner drives Debian's chromium
 # headless through playwright-core against a real `helixscan serve`. scripts/install-deps.sh
 # installs chromium, Node.js and the npm packages; a missing one fails the test, it is not skipped.
