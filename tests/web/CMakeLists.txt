@@ -16,6 +16,6 @@ set_tests_properties(web_ui PROPERTIES
   ENVIRONMENT "HELIXSCAN_BIN=$<TARGET_FILE:helixscan>;HELIX_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
   TIMEOUT 400 RUN_SERIAL TRUE)
 # The page's binary decoders and colour modes, in plain node (no browser, no server).
-add_test(NAME web_geometry
+add_test(NAME web_page_decoders
   COMMAND ${HELIX_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/web/tests/geometry.test.mjs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
