@@ -18,7 +18,7 @@ export function freePort() {
   });
 }
 
-export async function startServer({ bin, extraArgs = [], timeoutMs = 20000 } = {}) {
+export async function startServer({ bin, extraArgs = [], infoHeaders = {}, timeoutMs = 20000 } = {}) {
   const dataDir = mkdtempSync(join(tmpdir(), 'helixscan-web-'));
   const port = await freePort();
   const args = ['serve', '--port', String(port), '--data', dataDir, ...extraArgs];
@@ -32,7 +32,7 @@ export async function startServer({ bin, extraArgs = [], timeoutMs = 20000 } = {
   for (;;) {
     if (child.exitCode !== null) throw new Error(`helixscan serve exited with ${child.exitCode}:\n${log}`);
     try {
-      const r = await fetch(`${base}/api/info`);
+      const r = await fetch(`${base}/api/info`, { headers: infoHeaders });
       if (r.ok) break;
     } catch { /* not listening yet */ }
     if (Date.now() > deadline) { child.kill('SIGKILL'); throw new Error(`helixscan serve did not answer on ${base} within ${timeoutMs} ms:\n${log}`); }

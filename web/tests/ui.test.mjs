@@ -216,3 +216,19 @@ test('EXIT stops the server', async () => {
   const { code } = await server.exited;
   assert.equal(code, 0);
 });
+
+test('with --token the page works from /?token=T and is refused without it', async () => {
+  const guarded = await startServer({ bin, extraArgs: ['--token', 'web-ui-test-token'], infoHeaders: { Authorization: 'Bearer web-ui-test-token' } });
+  try {
+    const tab = await browser.newPage();
+    const refused = await tab.goto(`${guarded.base}/`);
+    assert.equal(refused.status(), 401);
+    await tab.goto(`${guarded.base}/?token=web-ui-test-token`);
+    await tab.waitForSelector('body[data-ready="true"]', { timeout: 15000 });
+    const scenes = await tab.locator('#device-select option').count();
+    assert.ok(scenes > 0, 'the device list arrived through the token');
+    await tab.close();
+  } finally {
+    await guarded.stop();
+  }
+});

@@ -38,6 +38,7 @@ export function initMeasurePanel(panel) {
   }
 
   function showTemperature(r) {
+    r.warm = r.warm ?? r.reached ?? false;  // docs/api.md: `warm`; the measure verb's wait says `reached`
     temp.textContent = fmt(r.temperature_c, 1);
     warmth.textContent = r.warm ? `warm (set point ${fmt(r.set_point_c, 1)} °C)` : `warming up towards ${fmt(r.set_point_c, 1)} °C — wait before sampling`;
     warmth.className = r.warm ? 'warm' : 'cold';
