@@ -47,7 +47,7 @@ export function initMeasurePanel(panel) {
   }
 
   async function measureTemperature() {
-    const r = await postJson('/api/measure/temperature');
+    const r = await postJson('/api/measure/temperature', { params: state.params });
     showTemperature(r);
     emit('measured', state.measured);
     return r;
@@ -72,7 +72,8 @@ export function initMeasurePanel(panel) {
 
   async function measure(what) {
     say(`measuring ${what}…`);
-    const r = await postJson(`/api/measure/${what}`, {});
+    // The session's parameters go along: a virtual rig's motors follow the speeds set (docs/api.md).
+    const r = await postJson(`/api/measure/${what}`, { params: state.params });
     if (what === 'mirror-speed') { mirror.textContent = fmt(r.mirror_speed_deg_min, 1); state.measured.mirror_speed_deg_min = r.mirror_speed_deg_min; }
     if (what === 'scanner-speed') { scanner.textContent = fmt(r.scanner_speed_deg_s, 1); state.measured.scanner_speed_deg_s = r.scanner_speed_deg_s; }
     if (what === 'max-range') {

@@ -6,7 +6,8 @@ import { button, clear, el } from './dom.js';
 import { buildForm } from './form.js';
 import { emit, on, say, state } from './state.js';
 
-const STAGES = [['triangulate', 'Triangulation (3.3.2.4)'], ['noise', 'Noisy points (3.3.2.2)'], ['segment', 'Segmentation (3.3.2.3)']];
+const STAGES = [['triangulate', 'Triangulation (3.3.2.4)'], ['noise', 'Noisy points (3.3.2.2)'], ['segment', 'Segmentation (3.3.2.3)'],
+  ['sharp_features', 'Sharp edges and corners']];
 
 export async function initProcessPanel(panel) {
   const tables = await getJson('/api/params');
