@@ -146,6 +146,9 @@ test('START SAMPLING: live progress reaches the end, tours appear in the preview
   scan = acq.scan;
   assert.ok(acq.summary.received > 0);
   assert.equal(acq.summary.dropped, 0);
+  // The sampling time typed last is the one used: 4 s at the recommended rate, not the 20 s default.
+  const expected = SAMPLING_TIME_S * acq.summary.actual_sample_rate_hz;
+  assert.ok(Math.abs(acq.summary.received - expected) < 0.02 * expected, `received ${acq.summary.received} ≈ ${expected}`);
   assert.equal(await number('#stat-received'), acq.stats.received);
   assert.ok(await number('#stat-tours') >= 2);
   const preview = await countLitPixels('#preview-3d canvas');

@@ -107,6 +107,8 @@ export async function initParamsPanel(panel) {
     schedule();
   });
 
+  // START SAMPLING asks for a fresh plan first, so an edit still inside the debounce counts.
+  state.validateParams = () => { clearTimeout(timer); return validate(); };
   await validate();
   return { form, validate, setAuto(v) { auto.checked = v; auto.dispatchEvent(new Event('change')); } };
 }

@@ -79,6 +79,7 @@ export function initSamplingPanel(panel) {
   }
 
   async function begin() {
+    if (state.validateParams) await state.validateParams();
     if (!state.planValid) throw new Error('fix the parameters first');
     preview.clear();
     shownTours.clear();

@@ -8,6 +8,9 @@ export const state = {
   measured: {},        // { temperature_c, mirror_speed_deg_min, scanner_speed_deg_s, max_range_m }
   params: {},          // the acquisition parameters as the form holds them
   plan: null,          // the planner's answer for `params`
+  planValid: false,    // whether the planner accepted `params`
+  validateParams: null,  // re-plans now (set by the parameters panel)
+  sampling: false,     // an acquisition is running
   recording: null,     // name of the latest recording in the data directory
   result: null,        // the latest processing run (report + ids of its outputs)
 };
