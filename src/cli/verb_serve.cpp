@@ -18,7 +18,7 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 
-extern "C" void on_interrupt(int) {
+void on_serve_interrupt(int) {
   g_interrupted = true;
 }
 
@@ -48,8 +48,8 @@ void add_serve_verb(CLI::App& app, VerbResult& result) {
       fmt::print("{}\n", url);
       std::fflush(stdout);
       // Ctrl-C stops like EXIT does: a running acquisition is finalised first.
-      std::signal(SIGINT, on_interrupt);
-      std::signal(SIGTERM, on_interrupt);
+      std::signal(SIGINT, on_serve_interrupt);
+      std::signal(SIGTERM, on_serve_interrupt);
       std::thread watcher([&] {
         while (!g_interrupted) {
           std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -73,10 +73,10 @@ struct ExportSpec {
   Needs needs;
 };
 constexpr ExportSpec kExports[] = {
-    {"recording.txt", Needs::recording},   {"points-ascii.ply", Needs::processed},
-    {"points.obj", Needs::processed},      {"points.pcd", Needs::processed},
-    {"points.xyz", Needs::processed},      {"points.csv", Needs::processed},
-    {"mesh.obj", Needs::processed},        {"preprocessed.txt", Needs::processed},
+    {"recording.txt", Needs::recording}, {"points-ascii.ply", Needs::processed},
+    {"points.obj", Needs::processed},    {"points.pcd", Needs::processed},
+    {"points.xyz", Needs::processed},    {"points.csv", Needs::processed},
+    {"mesh.obj", Needs::processed},      {"preprocessed.txt", Needs::processed},
 };
 
 void write_report(const fs::path& path, const nlohmann::ordered_json& report) {
@@ -126,7 +126,8 @@ std::shared_ptr<ScanProcessing::Kept> ScanProcessing::kept(const std::string& id
   if (it == kept_.end())
     throw HttpError::conflict("scan", "scan '" + id +
                                           "' has not been processed since the server started "
-                                          "(POST /api/scans/" + id + "/process)");
+                                          "(POST /api/scans/" +
+                                          id + "/process)");
   return it->second;
 }
 

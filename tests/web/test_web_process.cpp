@@ -31,7 +31,8 @@ std::string record(httplib::Client& c, const std::string& scene) {
   EXPECT_EQ(status, 200);
   const json started = json::parse(post_json(
       c, "/api/acquisition",
-      {{"params", {{"sample_rate_hz", 10000}, {"sampling_time_s", 4.0}, {"vertical_range_deg", 60}}}},
+      {{"params",
+        {{"sample_rate_hz", 10000}, {"sampling_time_s", 4.0}, {"vertical_range_deg", 60}}}},
       &status));
   EXPECT_EQ(status, 201) << started.dump();
   for (int i = 0; i < 2400; ++i) {
@@ -56,7 +57,8 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   post_json(*c, base + "/mesh", {{"triangulate", {{"stepsize", 2}}}}, &status);
   EXPECT_EQ(status, 409);
   // Invalid processing parameters are refused naming the key.
-  json bad = json::parse(post_json(*c, base + "/process", {{"triangulate", {{"stepsize", 0}}}}, &status));
+  json bad =
+      json::parse(post_json(*c, base + "/process", {{"triangulate", {{"stepsize", 0}}}}, &status));
   EXPECT_EQ(status, 400);
   EXPECT_NE(bad["error"]["message"].get<std::string>().find("stepsize"), std::string::npos);
   post_json(*c, base + "/process", {{"noise", {{"method", "guess"}}}}, &status);
@@ -66,9 +68,8 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   post_json(*c, "/api/scans/no-such-scan/process", json::object(), &status);
   EXPECT_EQ(status, 404);
 
-  const json report = json::parse(
-      post_json(*c, base + "/process", {{"triangulate", {{"stepsize", 1}}}, {"line_fit", true}},
-                &status));
+  const json report = json::parse(post_json(
+      *c, base + "/process", {{"triangulate", {{"stepsize", 1}}}, {"line_fit", true}}, &status));
   ASSERT_EQ(status, 200) << report.dump();
   EXPECT_EQ(report["schema"], "helixscan.report/1");
   EXPECT_EQ(report["input"]["format"], "hxs");
@@ -115,21 +116,24 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   EXPECT_NE(ply->body.find("format ascii"), std::string::npos);
   EXPECT_EQ(c->Get((base + "/files/nothing.bin").c_str())->status, 404);
 
-  // Re-mesh with the thesis' stepsize 50 and constants: far fewer triangles, no re-sampling.
-  const json remeshed = json::parse(post_json(
-      *c, base + "/mesh",
-      {{"triangulate", {{"stepsize", 4}, {"horconst", 1.5}, {"verconst", 1.2}, {"diaconst", 1.5}}}},
-      &status));
+  // Re-mesh with stepsize 4 and the thesis' constants: the same mesh as processing afresh with
+  // them, without re-sampling or re-reading.
+  const json tri = {{"stepsize", 4}, {"horconst", 1.5}, {"verconst", 1.2}, {"diaconst", 1.5}};
+  const json remeshed = json::parse(post_json(*c, base + "/mesh", {{"triangulate", tri}}, &status));
   ASSERT_EQ(status, 200) << remeshed.dump();
   EXPECT_EQ(remeshed["mesh"]["stepsize"], 4);
-  EXPECT_LT(remeshed["mesh"]["triangles"].get<int>(), report["mesh"]["triangles"].get<int>());
   EXPECT_GT(remeshed["mesh"]["triangles"].get<int>(), 0);
+  EXPECT_NE(remeshed["mesh"]["triangles"], report["mesh"]["triangles"]);
   EXPECT_EQ(json_of(c->Get((base + "/report").c_str()))["mesh"], remeshed["mesh"]);
   mesh = c->Get((base + "/mesh.bin").c_str());
   EXPECT_EQ(word(mesh->body, 16), 4u);
   EXPECT_EQ(word(mesh->body, 12), remeshed["mesh"]["triangles"].get<std::uint32_t>());
   post_json(*c, base + "/mesh", {{"noise", {{"method", "off"}}}}, &status);
   EXPECT_EQ(status, 400);  // a re-mesh changes the triangulation only
+  const json fresh = json::parse(
+      post_json(*c, base + "/process", {{"triangulate", tri}, {"line_fit", true}}, &status));
+  ASSERT_EQ(status, 200);
+  EXPECT_EQ(fresh["mesh"], remeshed["mesh"]);
 }
 
 }  // namespace
