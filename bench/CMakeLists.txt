@@ -23,6 +23,9 @@ helix_bench(bench_real_readers SOURCES bench_real_readers.cpp LIBS helix_io)
 helix_bench(bench_raycast SOURCES bench_raycast.cpp LIBS helix_scene)
 helix_bench(bench_sim SOURCES bench_sim.cpp LIBS helix_sim helix_scene)
 helix_bench(bench_process SOURCES bench_process.cpp LIBS helix_cli)
+if(HELIX_BUILD_TESTS)
+  set_tests_properties(bench_smoke.bench_process PROPERTIES ENVIRONMENT HELIX_BENCH_SMOKE=1)
+endif()
 helix_bench(bench_triangulate SOURCES bench_triangulate.cpp LIBS helix_process TBB::tbb)
 
 # Peer benchmark (issue 4): the same triangulation against PCL's OrganizedFastMesh. Off by

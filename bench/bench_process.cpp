@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -120,7 +121,7 @@ struct Baseline {
 
 // Peak memory of one whole process run, in a forked child (so what the benchmark process holds,
 // and what earlier runs left in its heap, do not count): VmHWM at the end minus VmRSS at the
-// start. Runs before any other benchmark so the parent has no worker threads yet.
+// start. Registered first (main) so the parent has no worker threads yet when it forks.
 long status_kib(const char* field) {
   std::ifstream in("/proc/self/status");
   std::string key;
@@ -168,13 +169,6 @@ void BM_PeakMemoryPerSample(benchmark::State& state) {
   }
   state.counters["peak_bytes_per_sample"] = bytes_per_sample;
 }
-BENCHMARK(BM_PeakMemoryPerSample)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
-    ->Arg(10'000'000)
-    ->Iterations(1)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
 
 // The whole process, per sample.
 void BM_Process(benchmark::State& state) {
@@ -194,12 +188,6 @@ void BM_Process(benchmark::State& state) {
     for (const auto& [stage, ms] : stage_ms)
       state.counters["ms_" + stage] = ms / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_Process)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
-    ->Arg(10'000'000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
 
 // Process and baseline alternating in each iteration, so both see the same machine load; the
 // time shown is the process', `x_baseline` the ratio of the two totals (goal ≤ 3).
@@ -222,11 +210,30 @@ void BM_ProcessVsBaseline(benchmark::State& state) {
   state.counters["x_baseline"] = process_s / baseline_s;
   state.counters["baseline_ms"] = baseline_s * 1e3 / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_ProcessVsBaseline)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The 10 M-sample runs take minutes on a loaded machine: the `make test` smoke run
+  // (HELIX_BENCH_SMOKE, bench/CMakeLists.txt) stops at 1 M.
+  std::vector<std::int64_t> sizes = {100'000, 1'000'000};
+  if (!std::getenv("HELIX_BENCH_SMOKE")) sizes.push_back(10'000'000);
+  // Registered in this order so the forked memory runs come first, before any worker thread.
+  for (const auto n : sizes)
+    benchmark::RegisterBenchmark("BM_PeakMemoryPerSample", BM_PeakMemoryPerSample)
+        ->Arg(n)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  for (const auto n : sizes)
+    benchmark::RegisterBenchmark("BM_Process", BM_Process)
+        ->Arg(n)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  benchmark::RegisterBenchmark("BM_ProcessVsBaseline", BM_ProcessVsBaseline)
+      ->Arg(1'000'000)
+      ->Unit(benchmark::kMillisecond)
+      ->UseManualTime();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
