@@ -12,6 +12,7 @@ helix_library(process
     triangulate.cpp
     sharp_edges.cpp
     line_fit.cpp
+    mixed_pixels.cpp
     pipeline.cpp
     pipeline_report.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
