@@ -15,6 +15,7 @@ helix_library(process
     mixed_pixels.cpp
     pipeline.cpp
     pipeline_report.cpp
+    segment_report.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb
 )

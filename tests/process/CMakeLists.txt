@@ -12,3 +12,8 @@ helix_test(test_noise SOURCES test_noise.cpp LIBS helix_process)
 helix_test(test_noise_truth SOURCES test_noise_truth.cpp ${PROJECT_SOURCE_DIR}/bench/noise_truth.cpp
            LIBS helix_process helix_sim)
 target_include_directories(test_noise_truth PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+helix_test(test_segment_scenes SOURCES test_segment_scenes.cpp
+  LIBS helix_process helix_io helix_scene nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(test_segment_scenes PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_segment_scenes helixscan)
+helix_test(test_segment_real SOURCES test_segment_real.cpp LIBS helix_process helix_io liblzf::liblzf)
