@@ -16,7 +16,8 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const bin = process.env.HELIXSCAN_BIN || join(root, 'build', 'release', 'src', 'cli', 'helixscan');
 const artifacts = process.env.HELIX_WEB_ARTIFACTS || join(root, 'build', 'web-artifacts');
 const SCENE = process.env.HELIX_WEB_SCENE || 'sim:two-objects';
-const SAMPLING_TIME_S = 4;  // ≈ 5 tours at 460 °/s: short, yet enough rows for a mesh and objects
+// ≈ 5 tours at 460 °/s: short, yet enough rows for a mesh and objects (docs/images: 20 s).
+const SAMPLING_TIME_S = Number(process.env.HELIX_WEB_SAMPLING_TIME_S || 4);
 mkdirSync(artifacts, { recursive: true });
 
 let server;
