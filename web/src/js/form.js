@@ -26,7 +26,7 @@ export function buildForm(container, table, idPrefix, { captions = {}, onChange 
     input.dataset.key = entry.key;
     input.title = entry.help || '';
     input.addEventListener(entry.kind === 'boolean' || entry.kind === 'choice' ? 'change' : 'input', () => onChange(entry.key));
-    const caption = captions[entry.key] || humanize(entry.key, entry.unit);
+    const caption = captions[entry.key] || humanize(entry.key);
     const { row, hint } = fieldRow(caption, input, entry.unit && entry.kind !== 'boolean' ? entry.unit : '');
     hint.id = `${id}-hint`;
     container.append(row);
@@ -73,13 +73,12 @@ export function buildForm(container, table, idPrefix, { captions = {}, onChange 
 }
 
 /** "sample_rate_hz" → "Sample rate" (the unit is shown in its own column). */
-export function humanize(key, unit = '') {
+export function humanize(key) {
   const suffixes = ['_hz', '_samples', '_m', '_s', '_deg_s', '_deg_min', '_deg', '_mm', '_rad'];
   let name = key;
   for (const s of suffixes.sort((a, b) => b.length - a.length)) {
     if (name.endsWith(s)) { name = name.slice(0, -s.length); break; }
   }
-  void unit;
   name = name.replace(/_/g, ' ');
   return name.charAt(0).toUpperCase() + name.slice(1);
 }
