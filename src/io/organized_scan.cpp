@@ -106,7 +106,9 @@ std::string ouster_metadata_path(const std::string& pcap_path) {
 Grid read_organized_scan(const std::string& path) {
   switch (detect_organized_format(path)) {
     case OrganizedFormat::uos3d:
-      return read_uos3d_posed(path);  // with its scanNNN.pose, in the world frame
+      // The scanner's own frame: every stage measures along beams from the origin (the .pose is
+      // odometry for registration: read_uos3d_posed).
+      return read_uos3d(path);
     case OrganizedFormat::ouster_pcap: {
       const std::string json = ouster_metadata_path(path);
       if (!std::filesystem::exists(json))

@@ -27,9 +27,9 @@ const char* describe(OrganizedFormat format);
 std::string ouster_metadata_path(const std::string& pcap_path);
 
 /// Reads the scan with each reader's defaults (the Ouster capture's first frame, the PCD's
-/// frame by organization; a 3DTK scan with the .pose beside it applied). Throws Error::input for a
-/// file of no such format (naming what is read), a capture without its metadata JSON, and whatever
-/// the reader finds malformed.
+/// frame by organization; a 3DTK scan in the scanner's frame, its .pose not applied). Throws
+/// Error::input for a file of no such format (naming what is read), a capture without its metadata
+/// JSON, and whatever the reader finds malformed.
 Grid read_organized_scan(const std::string& path);
 
 }  // namespace helix::io

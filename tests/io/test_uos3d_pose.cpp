@@ -1,5 +1,6 @@
-// A 3DTK scan with its .pose: read_uos3d_posed / read_organized_scan put the points in the world
-// frame (range and angles stay the scanner's), and a scan without a .pose is left as read.
+// A 3DTK scan with its .pose: read_uos3d_posed puts the points in the world frame (range and
+// angles stay the scanner's), a scan without a .pose is left as read; read_organized_scan (what
+// `process` reads) keeps the scanner's frame, where every stage's beams start at the origin.
 #include <gtest/gtest.h>
 
 #include "io/organized_scan.hpp"
@@ -41,10 +42,11 @@ TEST(Uos3dPose, PoseBesideTheScanMovesThePoints) {
   // The y (up) rotation keeps heights: the point 1 m up stays 1.2 m up after the 20 cm shift.
   EXPECT_NEAR(wy[1], 1.2, 1e-12);
   // Our frame swaps 3DTK's x and z: its (10, 20, 30) cm shift is our (0.3, 0.2, 0.1) m.
+  // What process reads stays in the scanner's frame, pose or not.
   const Grid viaDetect = read_organized_scan(scan);
-  EXPECT_NEAR(viaDetect.get<double>(channel::kYM)[1], 1.2, 1e-12);
+  EXPECT_EQ(viaDetect.get<double>(channel::kYM)[1], py[1]);
   testing::spit(dir.file("scan007.pose"), "10 20\n");
-  expect_error([&] { read_organized_scan(scan); }, ErrorKind::input, {"scan007.pose:1"});
+  expect_error([&] { read_uos3d_posed(scan); }, ErrorKind::input, {"scan007.pose:1"});
 }
 
 TEST(Uos3dPose, Kurt3dScansComeInTheWorldFrame) {
@@ -52,7 +54,7 @@ TEST(Uos3dPose, Kurt3dScansComeInTheWorldFrame) {
   HELIX_REQUIRE_SHARED(s1, "3dtk-kurt3d/scan001.3d");
   // scan000's pose is the identity: read as it is. scan001's moves it by its odometry pose.
   for (const std::string& path : {s0, s1}) {
-    const Grid raw = read_uos3d(path), world = read_organized_scan(path);
+    const Grid raw = read_uos3d(path), world = read_uos3d_posed(path);
     const auto T = read_uos3d_pose(uos3d_pose_path(path)).T_world_scan();
     const auto rx = raw.get<double>(channel::kXM), ry = raw.get<double>(channel::kYM),
                rz = raw.get<double>(channel::kZM);

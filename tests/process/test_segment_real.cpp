@@ -68,7 +68,7 @@ void check_kurt3d(const std::string& path, const char* method) {
 
 TEST(SegmentKurt3d, LargestEnvironmentSurfacesArePlanes) {
   REQUIRE_SHARED(s0, "3dtk-kurt3d/scan000.3d");
-  REQUIRE_SHARED(s1, "3dtk-kurt3d/scan001.3d");  // its pose is applied by read_organized_scan
+  REQUIRE_SHARED(s1, "3dtk-kurt3d/scan001.3d");  // read in the scanner's frame
   for (const char* m : {"constant", "dietmayer", "santos", "lee", "abd"}) {
     SCOPED_TRACE(m);
     check_kurt3d(s0, m);
