@@ -12,6 +12,7 @@
 
 #include "cli/cli_run.hpp"
 #include "io/ply_reader.hpp"
+#include "shared_data.hpp"
 
 namespace helix {
 namespace {
@@ -23,17 +24,6 @@ using test::helixscan;
 const std::string kDemo = std::string(HELIX_SOURCE_DIR) + "/data/demo/wall-and-board.txt";
 const std::string kOuster =
     std::string(HELIX_SOURCE_DIR) + "/tests/data/real/ouster-os1-32/OS-1-32-G_v2.1.1_1024x10.pcap";
-
-std::string shared(const std::string& relative) {
-  const auto p = std::filesystem::path(HELIX_SHARED_DATA_DIR) / relative;
-  return std::filesystem::exists(p) ? p.string() : std::string();
-}
-
-#define REQUIRE_SHARED(var, relative)                                                            \
-  const std::string var = shared(relative);                                                      \
-  if (var.empty())                                                                               \
-  GTEST_SKIP() << "real-sensor data " << (relative) << " not found under " HELIX_SHARED_DATA_DIR \
-               << " (it is not in a clean clone)"
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;
@@ -234,7 +224,7 @@ TEST(PipelineCli, PipelineFileErrorsAreExit2NamingFileIndexAndKey) {
 }
 
 TEST(PipelineCli, Kurt3dScanGoesThroughEveryStageButPreprocessing) {
-  REQUIRE_SHARED(scan, "3dtk-kurt3d/scan000.3d");
+  HELIX_REQUIRE_SHARED(scan, "3dtk-kurt3d/scan000.3d");
   const std::string dir = test::test_dir();
   const CliRun run = helixscan("process " + scan + " -o " + dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -258,7 +248,8 @@ TEST(PipelineCli, Kurt3dScanGoesThroughEveryStageButPreprocessing) {
 TEST(PipelineCli, PcdAndOusterScansEndToEnd) {
   const std::string dir = test::test_dir();
   std::vector<std::pair<std::string, std::string>> scans = {{kOuster, "ouster_pcap"}};
-  const std::string pcd = shared("pcl-stereo-table/table_scene_mug_stereo_textured.pcd");
+  const std::string pcd =
+      io::testing::shared_data("pcl-stereo-table/table_scene_mug_stereo_textured.pcd");
   if (!pcd.empty()) scans.emplace_back(pcd, "pcd");
   for (const auto& [path, format] : scans) {
     SCOPED_TRACE(path);

@@ -13,6 +13,7 @@
 #include "cli/cli_run.hpp"
 #include "io/organized_scan.hpp"
 #include "io/ply_reader.hpp"
+#include "shared_data.hpp"
 
 namespace helix {
 namespace {
@@ -22,17 +23,6 @@ using test::helixscan;
 
 const std::string kOuster =
     std::string(HELIX_SOURCE_DIR) + "/tests/data/real/ouster-os1-32/OS-1-32-G_v2.1.1_1024x10.pcap";
-
-std::string shared(const std::string& relative) {
-  const auto p = std::filesystem::path(HELIX_SHARED_DATA_DIR) / relative;
-  return std::filesystem::exists(p) ? p.string() : std::string();
-}
-
-#define REQUIRE_SHARED(var, relative)                                                            \
-  const std::string var = shared(relative);                                                      \
-  if (var.empty())                                                                               \
-  GTEST_SKIP() << "real-sensor data " << (relative) << " not found under " HELIX_SHARED_DATA_DIR \
-               << " (it is not in a clean clone)"
 
 nlohmann::json inspect_json(const std::string& path) {
   const CliRun r = helixscan("inspect --json " + path);
@@ -153,9 +143,10 @@ TEST(RealScansCli, AnAsciiPcdOfFourFieldsIsNotTakenForThesisText) {
 }
 
 TEST(RealScansCli, SharedScansInspectAndConvert) {
-  REQUIRE_SHARED(uos, "3dtk-kurt3d/scan000.3d");
-  REQUIRE_SHARED(pcd, "pcl-stereo-table/table_scene_mug_stereo_textured.pcd");  // binary_compressed
-  REQUIRE_SHARED(sick, "sick-tim781s/tim781s_scans.csv");
+  HELIX_REQUIRE_SHARED(uos, "3dtk-kurt3d/scan000.3d");
+  HELIX_REQUIRE_SHARED(
+      pcd, "pcl-stereo-table/table_scene_mug_stereo_textured.pcd");  // binary_compressed
+  HELIX_REQUIRE_SHARED(sick, "sick-tim781s/tim781s_scans.csv");
   struct Case {
     std::string path, format;
     int rows, cols;

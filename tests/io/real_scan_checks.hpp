@@ -18,25 +18,9 @@
 #include "io/ply_writer.hpp"
 #include "io/point_cloud.hpp"
 #include "io_test_util.hpp"
+#include "shared_data.hpp"
 
 namespace helix::io::testing {
-
-/// A file of /work/shared/data/real (HELIX_SHARED_DATA_DIR), or "" when the folder is absent.
-inline std::string shared_data(const std::string& relative) {
-  const std::filesystem::path p = std::filesystem::path(HELIX_SHARED_DATA_DIR) / relative;
-  return std::filesystem::exists(p) ? p.string() : std::string();
-}
-
-/// A file copied into the repository under tests/data/real/.
-inline std::string repo_data(const std::string& relative) {
-  return std::string(HELIX_SOURCE_DIR) + "/tests/data/real/" + relative;
-}
-
-#define HELIX_REQUIRE_SHARED(var, relative)                                                      \
-  const std::string var = ::helix::io::testing::shared_data(relative);                           \
-  if (var.empty())                                                                               \
-  GTEST_SKIP() << "real-sensor data " << (relative) << " not found under " HELIX_SHARED_DATA_DIR \
-               << " (the shared data folder is absent)"
 
 struct Plane {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit

@@ -12,19 +12,11 @@
 
 #include "io/organized_scan.hpp"
 #include "process/segment.hpp"
+#include "shared_data.hpp"
 #include "synthetic_scan.hpp"
 
 namespace helix::process {
 namespace {
-
-std::string shared(const std::string& rel) {
-  const auto p = std::filesystem::path(HELIX_SHARED_DATA_DIR) / rel;
-  return std::filesystem::exists(p) ? p.string() : std::string();
-}
-
-#define REQUIRE_SHARED(var, rel)       \
-  const std::string var = shared(rel); \
-  if (var.empty()) GTEST_SKIP() << rel << " not found under " HELIX_SHARED_DATA_DIR
 
 void check_kurt3d(const std::string& path, const char* method) {
   Grid g = io::read_organized_scan(path);
@@ -67,8 +59,8 @@ void check_kurt3d(const std::string& path, const char* method) {
 }
 
 TEST(SegmentKurt3d, LargestEnvironmentSurfacesArePlanes) {
-  REQUIRE_SHARED(s0, "3dtk-kurt3d/scan000.3d");
-  REQUIRE_SHARED(s1, "3dtk-kurt3d/scan001.3d");  // read in the scanner's frame
+  HELIX_REQUIRE_SHARED(s0, "3dtk-kurt3d/scan000.3d");
+  HELIX_REQUIRE_SHARED(s1, "3dtk-kurt3d/scan001.3d");  // read in the scanner's frame
   for (const char* m : {"constant", "dietmayer", "santos", "lee", "abd"}) {
     SCOPED_TRACE(m);
     check_kurt3d(s0, m);
