@@ -128,6 +128,11 @@ TEST(PipelineCli, HelixScanRunsEveryStageAndWritesEveryOutput) {
     EXPECT_TRUE(std::filesystem::exists(r.at("outputs").at(out).get<std::string>())) << out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/mesh-linefit.ply"));
   EXPECT_NE(run.out.find("mesh.ply"), std::string::npos) << run.out;
+  // The demo meshes with the thesis' Fig. 3.36 constants: most points end up in triangles (at the
+  // default constants of 1 only the surfaces facing the sensor would, under a tenth of them).
+  const auto points = r.at("preprocess").at("points").get<double>();
+  const auto triangles = r.at("mesh").at("triangles").get<double>();
+  EXPECT_GT(triangles, 0.5 * points) << triangles << " triangles of " << points << " points";
 }
 
 TEST(PipelineCli, FlagsReachTheirStages) {
