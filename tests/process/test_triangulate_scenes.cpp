@@ -24,6 +24,7 @@
 #include "process/resolution.hpp"
 #include "process/sharp_edges.hpp"
 #include "process/triangulate.hpp"
+#include "shared_data.hpp"
 
 namespace helix::process {
 namespace {
@@ -194,9 +195,10 @@ std::size_t long_edges(const Grid& g, const Mesh& m, int stepsize) {
 }
 
 TEST(RealScans, Kurt3dMeshesNeverBridgeADepthDiscontinuity) {
-  const std::string dir = std::string(HELIX_SHARED_DATA_DIR) + "/3dtk-kurt3d";
-  for (const char* name : {"scan000.3d", "scan001.3d"}) {
-    Grid g = io::read_organized_scan(dir + "/" + name);
+  HELIX_REQUIRE_SHARED(scan000, "3dtk-kurt3d/scan000.3d");
+  HELIX_REQUIRE_SHARED(scan001, "3dtk-kurt3d/scan001.3d");
+  for (const std::string& name : {scan000, scan001}) {
+    Grid g = io::read_organized_scan(name);
     mark_noise(g, tour_resolutions(g, 1), NoiseOptions{});
     for (const int s : {1, 2}) {
       TriangulateOptions o;  // the thesis' Fig. 3.36 constants
