@@ -128,11 +128,6 @@ TEST(PipelineCli, HelixScanRunsEveryStageAndWritesEveryOutput) {
     EXPECT_TRUE(std::filesystem::exists(r.at("outputs").at(out).get<std::string>())) << out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/mesh-linefit.ply"));
   EXPECT_NE(run.out.find("mesh.ply"), std::string::npos) << run.out;
-  // The demo meshes with the thesis' Fig. 3.36 constants: most points end up in triangles (at the
-  // default constants of 1 only the surfaces facing the sensor would, under a tenth of them).
-  const auto points = r.at("preprocess").at("points").get<double>();
-  const auto triangles = r.at("mesh").at("triangles").get<double>();
-  EXPECT_GT(triangles, 0.5 * points) << triangles << " triangles of " << points << " points";
 }
 
 TEST(PipelineCli, FlagsReachTheirStages) {
@@ -296,6 +291,16 @@ TEST(PipelineCli, DemoWritesTheMeshAndTheFullReport) {
   for (const char* f : {"scan.hxs", "scan.truth", "preprocessed.txt", "mesh.ply"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   EXPECT_NE(run.out.find("mesh.ply"), std::string::npos) << run.out;
+  // The demo meshes with the thesis' Fig. 3.36 constants (1.5 / 1.2 / 1.5): at the SPEC's default
+  // constants of 1 only the surfaces facing the sensor are meshed, a few times fewer triangles.
+  const CliRun ones = helixscan(
+      "demo --scene two-objects --sampling-time 2 --horconst 1 "
+      "--verconst 1 --diaconst 1 -o " +
+      dir + "/ones");
+  ASSERT_EQ(ones.exit_code, 0) << ones.err;
+  const auto triangles = r.at("mesh").at("triangles").get<double>();
+  const auto triangles_at_1 = read_report(dir + "/ones").at("mesh").at("triangles").get<double>();
+  EXPECT_GT(triangles, 2 * triangles_at_1) << triangles << " against " << triangles_at_1;
 }
 
 TEST(PipelineCli, ConvertMeshWritesTheProcessMeshAsObj) {
