@@ -37,9 +37,11 @@ const fs::path& work_dir() {
 }
 
 // A helical scan of a room-sized cylinder (3 ± 0.5 m) with a box 1 m nearer in one sector, so
-// segmentation and triangulation meet depth steps: the head at 460 °/s, the mirror at 90 °/min,
-// 15 000 samples/s (bench/synthetic_scan.hpp, written block by block so 10 M samples never sit in
-// memory at once).
+// segmentation and triangulation meet depth steps. The box repeats every 4° of the mirror (three
+// tours on, one off), so 100 k samples (10° of mirror) already hold as many steps per sample as
+// 10 M do: a flat cost per sample then means the stages scale, not that the scene thinned out.
+// The head turns at 460 °/s, the mirror at 90 °/min, 15 000 samples/s; the recording is written
+// block by block so 10 M samples never sit in memory at once.
 void fill(std::vector<helix::Sample>& block, std::size_t first, std::uint64_t& lcg) {
   constexpr double kRateHz = 15000.0, kHeadDegS = 460.0, kMirrorDegS = 90.0 / 60.0;
   for (std::size_t b = 0; b < block.size(); ++b) {
@@ -52,7 +54,7 @@ void fill(std::vector<helix::Sample>& block, std::size_t first, std::uint64_t& l
     s.e2_deg = e2_deg;
     lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
     const double noise_m = (static_cast<double>(lcg >> 40) / 16777216.0 - 0.5) * 0.002;
-    const bool box = azimuth_deg > 80.0 && azimuth_deg < 110.0 && std::fmod(e2_deg, 40.0) > 10.0;
+    const bool box = azimuth_deg > 80.0 && azimuth_deg < 110.0 && std::fmod(e2_deg, 4.0) > 1.0;
     s.range_m = (box ? 2.0 : 3.0 + std::sin(azimuth_deg * 0.0174533) * 0.5) + noise_m;
     s.amplitude = static_cast<std::uint8_t>(100 + (lcg >> 60));
     s.time_ns = static_cast<std::int64_t>(t * 1e9);
@@ -183,10 +185,11 @@ void BM_Process(benchmark::State& state) {
   state.counters["per_sample"] = benchmark::Counter(
       static_cast<double>(samples),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  // Where the time goes (ms per run), to optimise what the figures show.
-  if (samples == 1'000'000)
-    for (const auto& [stage, ms] : stage_ms)
-      state.counters["ms_" + stage] = ms / static_cast<double>(state.iterations());
+  // Where the time goes, in ns per sample per stage, so a stage whose cost grows with the scan
+  // stands out when the three sizes are set side by side.
+  for (const auto& [stage, ms] : stage_ms)
+    state.counters["ns_" + stage] =
+        ms * 1e6 / static_cast<double>(state.iterations()) / static_cast<double>(samples);
 }
 
 // Process and baseline alternating in each iteration, so both see the same machine load; the
