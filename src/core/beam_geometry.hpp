@@ -1,7 +1,7 @@
 #pragma once
 /// The thesis' polar → Cartesian conversion (Eqs. 3.21–3.24) with the rig profile's factors, for
-/// every stage that turns encoder readings into points (the live preview; the preprocessing uses
-/// the same formulas with its own per-column table).
+/// every stage that turns encoder readings into points: the live preview, and the preprocessing,
+/// which brings its own sines and cosines (a per-column table, an incremental elevation).
 
 #include <cmath>
 #include <cstdint>
@@ -11,6 +11,12 @@
 #include "core/rig_profile.hpp"
 
 namespace helix {
+
+/// The sine and cosine of one beam angle.
+struct AngleTrig {
+  double sin = 0.0;
+  double cos = 1.0;
+};
 
 /// Beam angles and coordinates of one rig.
 class BeamGeometry {
@@ -31,10 +37,16 @@ class BeamGeometry {
 
   /// Eqs. 3.22–3.24: y up, azimuth from x towards z.
   static void xyz_m(double range_m, double q1_rad, double q2_rad, double& x, double& y, double& z) {
-    const double horizontal = range_m * std::cos(q2_rad);
-    x = horizontal * std::cos(q1_rad);  // Eq. 3.22
-    y = range_m * std::sin(q2_rad);     // Eq. 3.23
-    z = horizontal * std::sin(q1_rad);  // Eq. 3.24
+    xyz_m(range_m, {std::sin(q1_rad), std::cos(q1_rad)}, {std::sin(q2_rad), std::cos(q2_rad)}, x, y,
+          z);
+  }
+  /// Eqs. 3.22–3.24 from the angles' sines and cosines, for a caller that has them already (the
+  /// preprocessing's hot loop: inline, no trigonometry of its own).
+  static void xyz_m(double range_m, AngleTrig q1, AngleTrig q2, double& x, double& y, double& z) {
+    const double horizontal = range_m * q2.cos;
+    x = horizontal * q1.cos;  // Eq. 3.22
+    y = range_m * q2.sin;     // Eq. 3.23
+    z = horizontal * q1.sin;  // Eq. 3.24
   }
 
  private:

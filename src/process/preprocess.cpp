@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/beam_geometry.hpp"
 #include "core/e2_unwrap.hpp"
 #include "process/slow_angle_trig.hpp"
 
@@ -98,18 +99,13 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
   auto z = grid.add<double>(channel::kZM, std::numeric_limits<double>::quiet_NaN());
   auto valid = grid.add<std::uint8_t>(channel::kValid, 0);
 
-  constexpr double kDegToRad = std::numbers::pi / 180.0;
-  std::vector<double> cos_q1(counts), sin_q1(counts), q1_of_col(counts);
+  const BeamGeometry geometry(rig);
+  std::vector<AngleTrig> q1_trig(counts);
+  std::vector<double> q1_of_col(counts);
   for (std::uint32_t j = 0; j < counts; ++j) {
-    // Eq. 3.21: Q1 = RawE1 × 360 / 6152, RawE1 = j + 1.
-    const double angle = (static_cast<double>(j + 1) * 360.0 / counts + rig.azimuth_offset_deg) *
-                         kDegToRad;
-    q1_of_col[j] = angle;
-    cos_q1[j] = std::cos(angle);
-    sin_q1[j] = std::sin(angle);
+    q1_of_col[j] = geometry.q1_rad(j + 1);  // Eq. 3.21, RawE1 = j + 1
+    q1_trig[j] = {std::sin(q1_of_col[j]), std::cos(q1_of_col[j])};
   }
-  const double q2_factor = rig.elevation_per_mirror_deg * kDegToRad;
-  const double q2_offset = rig.elevation_offset_deg * kDegToRad;
 
   SlowAngleTrig q2_trig;
   for (std::size_t row = 0, k = 0; row < grid.rows(); ++row) {
@@ -119,18 +115,14 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
       // The cell's elevation: over its ranged samples, or over all when none had a range; the
       // channel keeps the encoder's [0, 360).
       e2[k] = reduce_e2_deg(n_ranged[k] > 0 ? e2[k] / n_ranged[k] : e2_unranged[k] / n_samples[k]);
-      // SPEC §1: Q2 = factor × E2 + offset, with E2 as the mirror's signed turn (345° is −15°),
-      // so the elevation runs continuously through the index.
-      q2[k] = q2_factor * signed_e2_deg(e2[k]) + q2_offset;
+      q2[k] = geometry.q2_rad(e2[k]);
       if (n_ranged[k] == 0) continue;
       const double r = range[k] / n_ranged[k];
       range[k] = r;
       amplitude[k] /= static_cast<float>(n_ranged[k]);
-      double sin_q2 = 0.0, cos_q2 = 0.0;
-      q2_trig(q2[k], sin_q2, cos_q2);  // Q2 creeps up along the tour: rotate, don't recompute
-      x[k] = r * cos_q2 * cos_q1[j];  // Eq. 3.22
-      y[k] = r * sin_q2;              // Eq. 3.23
-      z[k] = r * cos_q2 * sin_q1[j];  // Eq. 3.24
+      AngleTrig q2_sc;
+      q2_trig(q2[k], q2_sc.sin, q2_sc.cos);  // Q2 creeps up along the tour: rotate, don't recompute
+      BeamGeometry::xyz_m(r, q1_trig[j], q2_sc, x[k], y[k], z[k]);
       valid[k] = 1;
       ++result.points;
       result.averaged_from_samples += static_cast<std::uint64_t>(n_ranged[k]);
