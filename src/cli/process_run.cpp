@@ -6,21 +6,15 @@
 
 #include <chrono>
 #include <filesystem>
-#include <optional>
 
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
-#include "io/cloud_writer.hpp"
 #include "io/file_util.hpp"
-#include "io/format_detect.hpp"
-#include "io/organized_scan.hpp"
-#include "io/ply_writer.hpp"
-#include "io/point_cloud.hpp"
 #include "io/preprocessed_text.hpp"
-#include "io/raw_scan.hpp"
-#include "process/pipeline_report.hpp"
 #include "process/report.hpp"
+#include "process/scan_outputs.hpp"
+#include "process/scan_run.hpp"
 
 namespace helix::cli {
 
@@ -28,11 +22,6 @@ namespace {
 
 using process::PipelineOptions;
 using process::Stage;
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 // Every stage's table with its options member in each of `o...` (the one list the flags, the
 // "given" record and the overlay walk, so a stage added here is added everywhere).
@@ -69,16 +58,6 @@ std::string create_output_dir(const std::string& dir) {
   if (ec) throw Error::device(dir, "cannot create the output folder: " + ec.message());
   return dir;
 }
-
-// The scan as a grid, whatever it came as: raw helix samples go through preprocessing (3.3.1),
-// a real-sensor organized scan is a grid already.
-struct LoadedScan {
-  process::ReportInput input;
-  std::optional<RigProfile> rig;
-  std::optional<process::PreprocessResult> pre;
-  Grid organized;
-  Grid& grid() { return pre ? pre->grid : organized; }
-};
 
 }  // namespace
 
@@ -149,75 +128,29 @@ PipelineOptions resolve_pipeline(const ProcessRequest& r) {
 
 nlohmann::ordered_json run_processing(const ProcessRequest& args) {
   const PipelineOptions options = resolve_pipeline(args);
-  const bool organized = io::detect_format(args.input) == io::FileFormat::organized;
-  const std::size_t grid_stages = options.stages.size() - (options.runs(Stage::preprocess) ? 1 : 0);
-  ProgressBar progress("process", grid_stages + 3);
-  process::StageTimes timing;
-
-  // Read (and for raw helix samples, preprocess): the samples are dropped once they are points.
-  auto t = std::chrono::steady_clock::now();
-  LoadedScan scan;
-  if (organized) {
-    scan.organized = io::read_organized_scan(args.input);
-    scan.input = {args.input, io::to_string(io::detect_organized_format(args.input)),
-                  scan.organized.size(), 0, 0};
-    timing.emplace_back("read", ms_since(t));
-    progress.update(2);
-  } else {
-    std::optional<RigProfile> rig;
-    if (!args.rig.empty()) rig = resolve_rig_profile(args.rig);
-    io::RawScan raw = io::load_raw_scan(args.input, rig);
-    timing.emplace_back("read", ms_since(t));
-    progress.update(1);
-    t = std::chrono::steady_clock::now();
-    scan.pre = process::preprocess(raw.samples, raw.rig, options.preprocess);
-    // No stage and no output here reads the beam angles, E2 or the per-cell sample counts: 28
-    // bytes a cell (15 a sample) less for every stage after (bench_process, peak memory).
-    for (const auto name : {channel::kQ1Rad, channel::kQ2Rad, channel::kE2Deg, channel::kSamples})
-      scan.pre->grid.remove(name);
-    timing.emplace_back("preprocess", ms_since(t));
-    progress.update(2);
-    scan.input = {raw.path, io::raw_format_name(raw.format), raw.samples.size(), raw.gaps,
-                  raw.lost_samples};
-    scan.rig = raw.rig;
-  }
-
-  std::uint64_t done = 2;
-  const process::PipelineResult result =
-      process::run_pipeline(scan.grid(), options, [&](Stage) { progress.update(++done); });
+  ProgressBar progress("process", process::processing_steps(options) + 1);  // + writing
+  const process::ProcessedScan scan = process::process_scan(
+      {args.input, args.rig}, options, [&](std::uint64_t done) { progress.update(done); });
 
   const std::filesystem::path dir(create_output_dir(args.output_dir));
   nlohmann::ordered_json outputs;
   const std::string report_path = (dir / "report.json").string();
   outputs["report"] = report_path;
 
-  t = std::chrono::steady_clock::now();
-  const std::string points_path = (dir / ("points." + args.points_format)).string();
-  io::write_cloud(points_path, io::cloud_from_grid(scan.grid()), {args.ascii});
-  outputs["points"] = points_path;
-  if (result.mesh) {
-    const std::string mesh_path = (dir / "mesh.ply").string();
-    io::write_ply(mesh_path, io::cloud_from_grid(scan.grid(), &*result.mesh), {args.ascii});
-    outputs["mesh"] = mesh_path;
-  }
-  if (result.mesh_linefit) {
-    // Its vertices are the projected points; their cells give the attributes of the originals.
-    const std::string path = (dir / "mesh-linefit.ply").string();
-    io::write_ply(path, io::cloud_from_grid(scan.grid(), &*result.mesh_linefit), {args.ascii});
-    outputs["mesh_linefit"] = path;
-  }
+  const auto t = std::chrono::steady_clock::now();
+  const auto in_dir = [&](const std::string& name) { return (dir / name).string(); };
+  for (const process::WrittenFile& f :
+       process::write_geometry_files(scan, in_dir, args.points_format, args.ascii))
+    outputs[f.key] = f.path;
   if (scan.pre && args.write_preprocessed) {
-    const std::string path = (dir / "preprocessed.txt").string();
+    const std::string path = in_dir("preprocessed.txt");
     io::write_preprocessed_text(path, scan.grid());
     outputs["preprocessed"] = path;
   }
-  const double write_ms = ms_since(t);
+  const double write_ms = process::ms_since(t);
   progress.finish();
 
-  nlohmann::ordered_json report =
-      scan.pre ? process::make_report(scan.input, *scan.rig, *scan.pre, timing)
-               : process::make_report(scan.input, scan.grid(), timing);
-  process::add_pipeline_sections(report, options, result);
+  nlohmann::ordered_json report = process::processing_report(scan);
   process::add_timing(report, {{"write", write_ms}});
   report["outputs"] = std::move(outputs);
   io::write_file_atomically(report_path, [&](std::ostream& out) { out << report.dump(2) << '\n'; });

@@ -16,6 +16,8 @@ helix_library(process
     pipeline.cpp
     pipeline_report.cpp
     segment_report.cpp
+    scan_run.cpp
+    scan_outputs.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb
 )

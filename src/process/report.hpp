@@ -2,6 +2,7 @@
 /// report.json, schema `helixscan.report/1` (SPEC §4.1): what a processing run read, found and
 /// wrote. Keys may be added, never renamed; sections appear once the stage that fills them has run.
 
+#include <chrono>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,6 +19,12 @@ inline constexpr const char* kReportSchema = "helixscan.report/1";
 
 /// Stage name → wall time in milliseconds, in the order the stages ran.
 using StageTimes = std::vector<std::pair<std::string, double>>;
+
+/// The wall time since `start` in milliseconds, as StageTimes hold it.
+inline double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
 
 struct ReportInput {
   std::string path;

@@ -9,13 +9,13 @@
 #include "io/cloud_writer.hpp"
 #include "io/file_util.hpp"
 #include "io/obj_writer.hpp"
-#include "io/ply_writer.hpp"
 #include "io/point_cloud.hpp"
 #include "io/preprocessed_text.hpp"
 #include "io/raw_scan.hpp"
 #include "io/thesis_text.hpp"
-#include "process/pipeline_report.hpp"
 #include "process/report.hpp"
+#include "process/scan_outputs.hpp"
+#include "process/scan_run.hpp"
 #include "web/geometry_bin.hpp"
 #include "web/http_error.hpp"
 #include "web/pipeline_json.hpp"
@@ -23,26 +23,16 @@
 namespace helix::web {
 
 namespace fs = std::filesystem;
-using process::Stage;
 
 /// A processed scan: the preprocessed grid (the stages add their channels to it), what they
 /// found, and the report. Its mutex serialises re-meshing with readers of the grid.
 struct ScanProcessing::Kept {
   std::mutex mutex;
-  process::ReportInput input;
-  RigProfile rig;
-  process::PreprocessResult pre;
-  process::StageTimes read_times;
-  process::PipelineOptions options;
-  process::PipelineResult result;
+  process::ProcessedScan scan;
   nlohmann::ordered_json report;
 };
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
 
 /// Busy marker of one scan, released however the processing ends.
 class BusyGuard {
@@ -132,25 +122,19 @@ std::shared_ptr<ScanProcessing::Kept> ScanProcessing::kept(const std::string& id
 }
 
 void ScanProcessing::write_outputs(const std::string& id, Kept& k) {
-  const Grid& grid = k.pre.grid;
+  k.report = process::processing_report(k.scan);
+  const auto t = std::chrono::steady_clock::now();
   nlohmann::ordered_json outputs;
   outputs["report"] = kReportName;
-  io::write_cloud(scans_.file(id, "points.ply").string(), io::cloud_from_grid(grid));
-  outputs["points"] = "points.ply";
+  const auto in_folder = [&](const std::string& name) { return scans_.file(id, name).string(); };
+  for (const process::WrittenFile& f : process::write_geometry_files(k.scan, in_folder))
+    outputs[f.key] = f.name;
   std::error_code ec;
-  if (k.result.mesh) {
-    io::write_ply(scans_.file(id, "mesh.ply").string(), io::cloud_from_grid(grid, &*k.result.mesh));
-    outputs["mesh"] = "mesh.ply";
-  }
   fs::remove(scans_.file(id, "mesh.obj"), ec);  // a re-mesh makes the old export stale
-  if (k.result.mesh_linefit) {
-    io::write_ply(scans_.file(id, "mesh-linefit.ply").string(),
-                  io::cloud_from_grid(grid, &*k.result.mesh_linefit));
-    outputs["mesh_linefit"] = "mesh-linefit.ply";
-  } else {
-    fs::remove(scans_.file(id, "mesh-linefit.ply"), ec);
-  }
+  if (!k.scan.result.mesh_linefit) fs::remove(scans_.file(id, "mesh-linefit.ply"), ec);
   k.report["outputs"] = std::move(outputs);
+  write_report(scans_.file(id, kReportName), k.report);
+  process::add_timing(k.report, {{"write", process::ms_since(t)}});
   write_report(scans_.file(id, kReportName), k.report);
 }
 
@@ -162,25 +146,10 @@ nlohmann::ordered_json ScanProcessing::process(const std::string& id, const nloh
   BusyGuard busy(mutex_, busy_, id);
 
   auto k = std::make_shared<Kept>();
-  auto t = std::chrono::steady_clock::now();
-  io::RawScan raw = io::load_raw_scan(recording.string());
-  k->read_times.emplace_back("read", ms_since(t));
-  t = std::chrono::steady_clock::now();
-  k->pre = process::preprocess(raw.samples, raw.rig, options.preprocess);
-  k->read_times.emplace_back("preprocess", ms_since(t));
-  k->input = {scans_.relative(id, kRecordingName), io::raw_format_name(raw.format),
-              raw.samples.size(), raw.gaps, raw.lost_samples};
-  k->rig = raw.rig;
-  raw = {};  // the samples are points now
-
-  k->options = options;
-  k->result = process::run_pipeline(k->pre.grid, options);
-  k->report = process::make_report(k->input, k->rig, k->pre, k->read_times);
-  process::add_pipeline_sections(k->report, options, k->result);
-  t = std::chrono::steady_clock::now();
+  k->scan =
+      process::process_scan({recording.string(), /*rig=*/"", /*organized_ok=*/false}, options);
+  k->scan.input.path = scans_.relative(id, kRecordingName);  // as the data folder names it
   write_outputs(id, *k);
-  process::add_timing(k->report, {{"write", ms_since(t)}});
-  write_report(scans_.file(id, kReportName), k->report);
 
   std::lock_guard lock(mutex_);
   kept_[id] = k;
@@ -202,19 +171,12 @@ nlohmann::json ScanProcessing::remesh(const std::string& id, const nlohmann::jso
   for (auto it = body.begin(); it != body.end(); ++it)
     if (it.key() != "triangulate")
       throw Error::usage(it.key(), "a re-mesh takes only 'triangulate' options");
-  const process::PipelineOptions options = pipeline_from_json(part, k->options);
   // The stages after preprocessing again, on the kept grid: resolutions (and with them the
   // noise thresholds) follow the stepsize (Eq. 3.26), the triangles follow the constants.
-  k->options = options;
-  k->result = process::run_pipeline(k->pre.grid, options);
-  k->report = process::make_report(k->input, k->rig, k->pre, k->read_times);
-  process::add_pipeline_sections(k->report, options, k->result);
-  const auto t = std::chrono::steady_clock::now();
+  process::rerun_pipeline(k->scan, pipeline_from_json(part, k->scan.options));
   write_outputs(id, *k);
-  process::add_timing(k->report, {{"write", ms_since(t)}});
-  write_report(scans_.file(id, kReportName), k->report);
   nlohmann::json timing = nlohmann::json::object();
-  for (const auto& [stage, ms] : k->result.timing_ms) timing[stage] = ms;
+  for (const auto& [stage, ms] : k->scan.result.timing_ms) timing[stage] = ms;
   return {{"mesh", k->report.contains("mesh") ? nlohmann::json(k->report["mesh"]) : nullptr},
           {"timing_ms", timing}};
 }
@@ -222,17 +184,17 @@ nlohmann::json ScanProcessing::remesh(const std::string& id, const nlohmann::jso
 std::string ScanProcessing::points_bin(const std::string& id) {
   std::shared_ptr<Kept> k = kept(id);
   std::lock_guard lock(k->mutex);
-  return encode_points(k->pre.grid);
+  return encode_points(k->scan.grid());
 }
 
 std::string ScanProcessing::mesh_bin(const std::string& id, bool line_fit) {
   std::shared_ptr<Kept> k = kept(id);
   std::lock_guard lock(k->mutex);
-  const std::optional<Mesh>& mesh = line_fit ? k->result.mesh_linefit : k->result.mesh;
+  const std::optional<Mesh>& mesh = line_fit ? k->scan.result.mesh_linefit : k->scan.result.mesh;
   if (!mesh)
     throw HttpError::not_found("mesh", line_fit ? "the scan was processed without line_fit"
                                                 : "the scan was processed without triangulation");
-  return encode_mesh(*mesh, k->pre.grid, k->options.triangulate.stepsize);
+  return encode_mesh(*mesh, k->scan.grid(), k->scan.options.triangulate.stepsize);
 }
 
 std::vector<std::string> ScanProcessing::available_exports(const std::string& id) {
@@ -273,15 +235,15 @@ bool ScanProcessing::ensure_export(const std::string& id, const std::string& nam
     k = it->second;
   }
   std::lock_guard lock(k->mutex);
-  const Grid& grid = k->pre.grid;
+  const Grid& grid = k->scan.grid();
   const std::string path = out.string();
   if (name == "points-ascii.ply") {
     io::write_cloud(path, io::CloudFormat::ply, io::cloud_from_grid(grid), {/*ascii=*/true});
   } else if (name == "preprocessed.txt") {
     io::write_preprocessed_text(path, grid);
   } else if (name == "mesh.obj") {
-    if (!k->result.mesh) return false;
-    io::write_obj(path, io::cloud_from_grid(grid, &*k->result.mesh));
+    if (!k->scan.result.mesh) return false;
+    io::write_obj(path, io::cloud_from_grid(grid, &*k->scan.result.mesh));
   } else {
     io::write_cloud(path, io::cloud_from_grid(grid));  // by extension: obj, pcd, xyz, csv
   }

@@ -47,6 +47,7 @@ class ScanProcessing {
  private:
   struct Kept;
   std::shared_ptr<Kept> kept(const std::string& id);
+  /// k's report, its geometry files and report.json (with the time of writing them).
   void write_outputs(const std::string& id, Kept& k);
 
   const ScanStore& scans_;

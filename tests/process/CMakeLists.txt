@@ -18,3 +18,4 @@ target_compile_definitions(test_segment_scenes PRIVATE HELIXSCAN_BIN="$<TARGET_F
 add_dependencies(test_segment_scenes helixscan)
 helix_test(test_segment_real SOURCES test_segment_real.cpp LIBS helix_process helix_io liblzf::liblzf)
 helix_test(test_triangulate_scenes SOURCES test_triangulate_scenes.cpp LIBS helix_process helix_sim helix_scene Eigen3::Eigen)
+helix_test(test_scan_run SOURCES test_scan_run.cpp LIBS helix_process helix_io)
