@@ -23,6 +23,8 @@ helix_bench(bench_real_readers SOURCES bench_real_readers.cpp LIBS helix_io)
 helix_bench(bench_raycast SOURCES bench_raycast.cpp LIBS helix_scene)
 helix_bench(bench_sim SOURCES bench_sim.cpp LIBS helix_sim helix_scene)
 helix_bench(bench_acquire SOURCES bench_acquire.cpp LIBS helix_acquire)
+# The engine tests' stand-in device (tests/acquire/test_engine_devices.hpp).
+target_include_directories(bench_acquire PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 helix_bench(bench_process SOURCES bench_process.cpp LIBS helix_cli)
 if(HELIX_BUILD_TESTS)
   set_tests_properties(bench_smoke.bench_process PROPERTIES ENVIRONMENT HELIX_BENCH_SMOKE=1)

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "acquire/engine.hpp"
-#include "core/rig_profile.hpp"
+#include "acquire/test_engine_devices.hpp"
 
 namespace {
 
@@ -23,53 +23,14 @@ using Clock = std::chrono::steady_clock;
 
 constexpr std::uint64_t kSamples = 4'000'000;  // 80 s of the sensor's 50 000 samples/s
 
-/// Hands out copies of one pre-made block until `total` samples are out.
-class BlockDevice final : public Device {
- public:
-  BlockDevice(std::uint64_t total, std::size_t block) : total_(total) {
-    for (std::size_t i = 0; i < block; ++i) {
-      Sample s;
-      s.range_m = 1.0 + 0.001 * static_cast<double>(i);
-      s.e2_deg = 0.01 * static_cast<double>(i);
-      s.raw_e1 = static_cast<std::uint32_t>(1 + i % 6152);
-      s.amplitude = static_cast<std::uint8_t>(i);
-      s.temperature_c = 33.5f;
-      block_.samples.push_back(s);
-    }
-  }
-  std::string name() const override { return "bench:blocks"; }
-  const RigProfile& rig() const override { return rig_; }
-  void open() override { open_ = true; }
-  void configure(const AcquisitionParams& p) override { validate(p, rig_); }
-  void start() override {}
-  void stop() override { done_ = total_; }
-  bool read(SampleBlock& out, std::chrono::milliseconds) override {
-    if (done_ >= total_) return false;
-    const std::size_t n =
-        static_cast<std::size_t>(std::min<std::uint64_t>(block_.samples.size(), total_ - done_));
-    out.first_index = done_;
-    out.lost_before = 0;
-    out.samples.assign(block_.samples.begin(),
-                       block_.samples.begin() + static_cast<std::ptrdiff_t>(n));
-    done_ += n;
-    return true;
-  }
-  DeviceStatus status() const override {
-    DeviceStatus s;
-    s.open = open_;
-    s.finished = done_ >= total_;
-    return s;
-  }
-  double read_temperature_c() override { return 33.5; }
-  void close() override { open_ = false; }
-
- private:
-  std::uint64_t total_;
-  SampleBlock block_;
-  RigProfile rig_ = default_rig_profile();
-  std::uint64_t done_ = 0;
-  bool open_ = false;
-};
+/// Copies of one pre-made block until `samples` are out (tests/acquire/test_engine_devices.hpp).
+test::FakeDeviceOptions blocks_of(std::uint64_t samples, std::int64_t block) {
+  test::FakeDeviceOptions o;
+  o.total_samples = samples;
+  o.block_samples = static_cast<std::uint64_t>(block);
+  o.repeat_first_block = true;
+  return o;
+}
 
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -119,7 +80,7 @@ void BM_AcquireVsWrite(benchmark::State& state, const char* where) {
   bool engine_first = true;
   {
     // Untimed: the recording's size, which the plain write() then matches.
-    BlockDevice dev(kSamples, static_cast<std::size_t>(state.range(1)));
+    test::FakeDevice dev(blocks_of(kSamples, state.range(1)));
     acquire::Acquisition acq(dev, p, o);
     acq.start();
     bytes = acq.wait()["bytes"].get<std::uint64_t>();
@@ -129,7 +90,7 @@ void BM_AcquireVsWrite(benchmark::State& state, const char* where) {
     // the previous run then burdens both alike.
     auto run_engine = [&] {
       std::filesystem::remove(path);
-      BlockDevice dev(kSamples, static_cast<std::size_t>(state.range(1)));
+      test::FakeDevice dev(blocks_of(kSamples, state.range(1)));
       acquire::Acquisition acq(dev, p, o);
       const auto t0 = Clock::now();
       acq.start();

@@ -1,13 +1,15 @@
 #pragma once
-/// Stand-in devices for the engine tests: a deterministic stream whose every sample names its own
-/// stream index (raw_e2 = index, time_ns = index × 20 µs), with injectable pacing, device-side
-/// losses, a stall and a failure mid-scan.
+/// Stand-in devices for the engine tests and bench_acquire: a deterministic stream whose every
+/// sample names its own stream index (raw_e2 = index, time_ns = index × 20 µs), with injectable
+/// pacing, device-side losses, a stall and a failure mid-scan — or, for the benchmark, copies of
+/// one pre-made block, so that the figure is the engine's and not the stream's.
 
 #include <chrono>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "core/acquisition_params.hpp"
 #include "core/error.hpp"
@@ -36,6 +38,9 @@ struct FakeDeviceOptions {
   std::map<std::uint64_t, std::uint64_t> lost_before_block;  ///< block number → samples lost
   std::int64_t stall_after_blocks = -1;  ///< then read() times out forever, never finished
   std::int64_t throw_after_blocks = -1;  ///< then read() throws Error::device
+  /// Every block's samples are copies of the first block's (indices 0..block_samples-1), made
+  /// once; first_index still counts on. No per-sample work in read().
+  bool repeat_first_block = false;
 };
 
 class FakeDevice final : public Device {
@@ -81,8 +86,16 @@ class FakeDevice final : public Device {
     out.first_index = index_;
     const std::uint64_t n =
         std::min(o_.block_samples, o_.total_samples - std::min(index_, o_.total_samples));
-    out.samples.resize(n);
-    for (std::uint64_t i = 0; i < n; ++i) out.samples[i] = indexed_sample(index_ + i);
+    if (o_.repeat_first_block) {
+      if (first_block_.empty())
+        for (std::uint64_t i = 0; i < o_.block_samples; ++i)
+          first_block_.push_back(indexed_sample(i));
+      out.samples.assign(first_block_.begin(),
+                         first_block_.begin() + static_cast<std::ptrdiff_t>(n));
+    } else {
+      out.samples.resize(n);
+      for (std::uint64_t i = 0; i < n; ++i) out.samples[i] = indexed_sample(index_ + i);
+    }
     index_ += n;
     ++blocks_;
     lost_ += out.lost_before;
@@ -113,6 +126,7 @@ class FakeDevice final : public Device {
   std::chrono::steady_clock::time_point t0_;
   std::thread::id reader_;
   std::uint64_t index_ = 0, blocks_ = 0, lost_ = 0, delivered_ = 0;
+  std::vector<Sample> first_block_;  ///< repeat_first_block
 };
 
 }  // namespace helix::test

@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <fstream>
-#include <random>
 #include <vector>
 
 #include "core/error.hpp"
 #include "device/replay/replay_device.hpp"
+#include "io/hxs_fixture.hpp"
 #include "io/hxs_reader.hpp"
 #include "io/hxs_writer.hpp"
 #include "io/thesis_text.hpp"
@@ -14,24 +14,7 @@
 namespace helix::replay {
 namespace {
 
-std::vector<Sample> make_samples(std::size_t n, std::uint32_t seed, std::int64_t t0_ns) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> range(0.2, 15.0);
-  std::uniform_int_distribution<int> byte(0, 255);
-  std::vector<Sample> out(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Sample& s = out[i];
-    s.range_m = range(rng);
-    s.raw_e1 = static_cast<std::uint32_t>(1 + (i * 3) % 6152);
-    s.raw_e2 = static_cast<std::uint32_t>(i * 7);
-    s.e2_deg = s.raw_e2 * 360.0 / 4220000.0;
-    s.time_ns = t0_ns + static_cast<std::int64_t>(i) * 100000;  // 10000 samples/s
-    s.temperature_c = 33.0f + static_cast<float>(i) * 1e-4f;
-    s.amplitude = static_cast<std::uint8_t>(byte(rng));
-    s.status = static_cast<std::uint16_t>(byte(rng) & 0x0f);
-  }
-  return out;
-}
+using io::test::make_samples;
 
 struct Recorded {
   std::string path;
@@ -43,8 +26,9 @@ struct Recorded {
 Recorded record(const std::string& name) {
   Recorded r;
   r.path = ::testing::TempDir() + name;
-  const auto a = make_samples(3000, 1, 0);
-  const auto b = make_samples(6500, 2, 3500 * 100000LL);
+  // A rising temperature: each sample must replay its own.
+  const auto a = make_samples(3000, 1, 0, /*temperature_step_c=*/1e-4f);
+  const auto b = make_samples(6500, 2, 3500 * 100000LL, /*temperature_step_c=*/1e-4f);
   io::RecordingHeader h;
   h.device.name = "sim:test";
   io::RecordingWriter w;
@@ -149,7 +133,8 @@ TEST(Replay, StopHandsOverWhatIsBuffered) {
 
 TEST(Replay, ThesisTextIsTimedAtTheSampleRate) {
   const std::string path = ::testing::TempDir() + "replay.txt";
-  auto samples = make_samples(2500, 3, 0);
+  // The temperature rises along the text, so the device must report the latest sample's.
+  auto samples = make_samples(2500, 3, 0, /*temperature_step_c=*/1e-4f);
   io::write_thesis_text(path, samples, true);
   const io::ThesisText text = io::read_thesis_text(path, default_rig_profile());
   ReplayDevice dev(std::make_shared<ReplaySource>(load_replay_source(path)));

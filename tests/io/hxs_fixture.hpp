@@ -13,8 +13,11 @@
 
 namespace helix::io::test {
 
-/// Seeded samples that look like a helical scan: RawE1 wraps at 6152, time at 100 µs.
-inline std::vector<Sample> make_samples(std::size_t n, std::uint32_t seed, std::int64_t t0_ns = 0) {
+/// Seeded samples that look like a helical scan: RawE1 wraps at 6152, time at 100 µs (10 000
+/// samples/s) from `t0_ns`, the temperature 33.5 °C rising by `temperature_step_c` a sample (a
+/// replay's read_temperature_c then tells the latest sample from the first).
+inline std::vector<Sample> make_samples(std::size_t n, std::uint32_t seed, std::int64_t t0_ns = 0,
+                                        float temperature_step_c = 0.0f) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> range(0.2, 15.0);
   std::uniform_int_distribution<int> byte(0, 255);
@@ -26,7 +29,7 @@ inline std::vector<Sample> make_samples(std::size_t n, std::uint32_t seed, std::
     s.raw_e2 = static_cast<std::uint32_t>(i * 7);
     s.e2_deg = s.raw_e2 * 360.0 / 4220000.0;
     s.time_ns = t0_ns + static_cast<std::int64_t>(i) * 100000;
-    s.temperature_c = 33.5f;
+    s.temperature_c = 33.5f + static_cast<float>(i) * temperature_step_c;
     s.amplitude = static_cast<std::uint8_t>(byte(rng));
     s.ambient = static_cast<std::uint8_t>(byte(rng));
     s.status = static_cast<std::uint16_t>(byte(rng) & 0x0f);
