@@ -1,6 +1,7 @@
 helix_library(cli
   SOURCES
     common.cpp
+    heap_policy.cpp
     progress.cpp
     simulate_run.cpp
     process_run.cpp

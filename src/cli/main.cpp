@@ -4,9 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/heap_policy.hpp"
 #include "cli/verbs.hpp"
 
 int main(int argc, char** argv) {
+  helix::cli::keep_freed_memory_for_reuse();
   CLI::App app{"helixscan: acquire, process and view helical 3D laser scans", "helixscan"};
   app.set_version_flag("--version", "helixscan 0.1.0");
   app.require_subcommand(1);
