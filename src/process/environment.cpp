@@ -5,6 +5,7 @@
 // bottom few centimetres to the floor and becomes its own component.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "process/plane_fit.hpp"
@@ -15,7 +16,23 @@ namespace helix::process::detail {
 
 namespace {
 
-constexpr int kHypotheses = 400;
+constexpr int kHypotheses = 400;  // at most, per plane
+// Adaptive RANSAC stopping (Fischler & Bolles; Hartley & Zisserman, 4.7.1): stop once a plane
+// with inlier fraction w has been drawn, because N = log(1 − p) / log(1 − w³) hypotheses miss a
+// plane with more support only with probability 1 − p. w³ assumes three independent cells; ours
+// come from one neighbourhood and are inliers together more often, so N errs on the safe side.
+// Without it every plane cost the full 400 × 4000 tests however clear it was: a fixed cost that
+// dominated small scans (bench_process, ns per sample at 100 k).
+constexpr double kConfidence = 0.999;
+
+int hypotheses_needed(std::size_t inliers, std::size_t sample) {
+  const double w = static_cast<double>(inliers) / static_cast<double>(sample);
+  const double all_inliers = w * w * w;
+  if (all_inliers >= 1.0) return 1;
+  if (all_inliers <= 0.0) return kHypotheses;
+  const double n = std::ceil(std::log(1.0 - kConfidence) / std::log(1.0 - all_inliers));
+  return n < kHypotheses ? static_cast<int>(n) : kHypotheses;
+}
 constexpr std::size_t kScoreSample = 4000;
 constexpr std::size_t kExtentSample = 20000;  // quantiles of the extent from at most this many
 
@@ -72,6 +89,11 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
 
   std::vector<std::uint32_t> candidates;
   std::vector<std::uint8_t> inlier(n, 0);
+  // Allocated once for every attempt, and reset only where an attempt's inliers touched them: a
+  // fresh n-cell union-find per attempt made this stage's cost grow faster than the scan
+  // (bench_process, ns per sample at 100 k / 1 M / 10 M).
+  UnionFind uf(n);
+  std::vector<std::int32_t> part_of(n, -1);
   const int max_attempts = 2 * o.env_max_planes + 2;
   for (int attempt = 0;
        attempt < max_attempts && static_cast<int>(planes.size()) < o.env_max_planes; ++attempt) {
@@ -92,7 +114,7 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
 
     Plane best;
     std::size_t best_score = 0;
-    for (int h = 0; h < kHypotheses; ++h) {
+    for (int h = 0, needed = kHypotheses; h < needed; ++h) {
       const std::size_t a = candidates[pick(candidates.size())];
       const long ar = static_cast<long>(a / cols), ac = static_cast<long>(a % cols);
       std::size_t near[2] = {Grid::npos, Grid::npos};
@@ -115,6 +137,7 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       if (score > best_score) {
         best_score = score;
         best = p;
+        needed = hypotheses_needed(best_score, sample.size());
       }
     }
     if (best_score < 3) break;
@@ -134,7 +157,8 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       if (acc.count() >= 3 && it == 0) best = from_fit(acc.fit());
     }
     // Connected parts of the inliers over the grid's links.
-    UnionFind uf(n);
+    for (const std::uint32_t k : candidates)
+      if (inlier[k]) uf.reset(k);
     for (const std::uint32_t k : candidates) {
       if (!inlier[k]) continue;
       const std::size_t rk = g.right(k), dk = g.down(k);
@@ -152,7 +176,6 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     // The parts that count: the largest, and others big enough and not a thin strip (σ across
     // ≥ the tolerance) — a strip is where the plane merely crosses another surface.
     std::vector<PlaneAccumulator> parts;
-    std::vector<std::int32_t> part_of(n, -1);
     for (const std::uint32_t k : candidates) {
       if (!inlier[k]) continue;
       const std::uint32_t root = uf.find(k);
@@ -188,6 +211,10 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
         env[k] = id;
       else if (kept(k))
         tried[k] = 1;  // look elsewhere next time
+    }
+    for (const std::uint32_t k : candidates) {
+      if (!inlier[k]) continue;
+      part_of[uf.find(k)] = -1;
       inlier[k] = 0;
     }
     if (!environment) continue;

@@ -28,6 +28,12 @@ class UnionFind {
     parent_[b] = a;
     size_[a] += size_[b];
   }
+  /// Makes `a` a set of its own again — for reuse over a changing subset of the cells without
+  /// clearing (and re-touching) all n entries: reset every cell of the subset before uniting.
+  void reset(std::uint32_t a) {
+    parent_[a] = a;
+    size_[a] = 1;
+  }
   /// Size of the set whose root is `root`.
   std::uint32_t size_of_root(std::uint32_t root) const { return size_[root]; }
 
