@@ -31,30 +31,32 @@ SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad) {
         throw Error::usage("sharp edges", "triangle vertex " + std::to_string(v) + " of only " +
                                               std::to_string(nv) + " vertices");
 
-  // Unit normals; zero for a degenerate triangle.
-  std::vector<Eigen::Vector3d> normal(nt);
+  // Unit normals in float (12 bytes a triangle, not 24: the 0.5 rad test needs no more), zero
+  // for a degenerate triangle.
+  using Normal = Eigen::Vector3f;
+  std::vector<Normal> normal(nt);
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tri = mesh.triangles[t];
     const Eigen::Vector3d a = position(mesh, tri[0]);
     const Eigen::Vector3d n = (position(mesh, tri[1]) - a).cross(position(mesh, tri[2]) - a);
     const double len = n.norm();
-    normal[t] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+    normal[t] = len > 0 ? Normal((n / len).cast<float>()) : Normal::Zero();
   }
 
-  // Vertex → triangles (counting sort: compressed rows).
+  // Vertex → triangles (counting sort: compressed rows). Placing triangle t at first[v]++ leaves
+  // first[v] at the start of v + 1's row; one shift back restores it, with no second index array.
   std::vector<std::uint32_t> first(nv + 1, 0), tris(3 * nt);
   for (const auto& t : mesh.triangles)
     for (const std::uint32_t v : t) ++first[v + 1];
   for (std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
-  {
-    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-    for (std::size_t t = 0; t < nt; ++t)
-      for (const std::uint32_t v : mesh.triangles[t])
-        tris[fill[v]++] = static_cast<std::uint32_t>(t);
-  }
+  for (std::size_t t = 0; t < nt; ++t)
+    for (const std::uint32_t v : mesh.triangles[t])
+      tris[first[v]++] = static_cast<std::uint32_t>(t);
+  for (std::size_t v = nv; v > 0; --v) first[v] = first[v - 1];
+  first[0] = 0;
 
   // Each edge (a, b) of triangle t against every later triangle around a that also holds b.
-  const double cos_limit = std::cos(angle_rad);
+  const auto cos_limit = static_cast<float>(std::cos(angle_rad));
   SharpFeatures f;
   for (std::size_t t = 0; t < nt; ++t) {
     if (normal[t].isZero()) continue;
