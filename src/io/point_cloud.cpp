@@ -7,6 +7,15 @@
 
 namespace helix::io {
 
+void PointCloud::reserve(std::size_t n) {
+  positions_m.reserve(n);
+  amplitude.reserve(n);
+  noisy.reserve(n);
+  segment.reserve(n);
+  tour.reserve(n);
+  count.reserve(n);
+}
+
 void PointCloud::push_back(const std::array<float, 3>& p, std::uint8_t amp, std::uint8_t is_noisy,
                            std::int32_t seg, std::int32_t row, std::int32_t col_count) {
   positions_m.push_back(p);
@@ -97,6 +106,9 @@ PointCloud cloud_from_grid(const Grid& grid, const Mesh* mesh) {
   };
 
   if (!mesh) {
+    std::size_t points = 0;
+    for (std::size_t k = 0; k < grid.size(); ++k) points += ch.valid[k] != 0;
+    cloud.reserve(points);
     for (std::size_t k = 0; k < grid.size(); ++k) {
       if (!ch.valid[k]) continue;
       add_cell(
@@ -110,6 +122,7 @@ PointCloud cloud_from_grid(const Grid& grid, const Mesh* mesh) {
   if (!mesh->vertex_cell.empty() && mesh->vertex_cell.size() != n)
     throw Error::usage("mesh", "vertex_cell has " + std::to_string(mesh->vertex_cell.size()) +
                                    " entries for " + std::to_string(n) + " vertices");
+  cloud.reserve(n);
   for (std::size_t v = 0; v < n; ++v) {
     const std::uint32_t cell = mesh->vertex_cell.empty() ? Mesh::kNoCell : mesh->vertex_cell[v];
     if (cell == Mesh::kNoCell) {

@@ -26,6 +26,9 @@ struct PointCloud {
   std::vector<std::uint32_t> corners;               ///< marked (corner) vertices
 
   std::size_t size() const { return positions_m.size(); }
+  /// Room for n vertices in every attribute (no regrowth while filling: with 10 M points each
+  /// doubling copied and first-touched the arrays again).
+  void reserve(std::size_t n);
   /// Appends a vertex with its attributes.
   void push_back(const std::array<float, 3>& p, std::uint8_t amp, std::uint8_t is_noisy,
                  std::int32_t seg, std::int32_t row, std::int32_t col_count);
