@@ -8,17 +8,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "cli/heap_policy.hpp"
 #include "cli/process_run.hpp"
+#include "core/beam_geometry.hpp"
 #include "io/hxs_writer.hpp"
 #include "io/raw_scan.hpp"
 
@@ -36,26 +41,54 @@ const fs::path& work_dir() {
   return dir;
 }
 
-// A helical scan of a room-sized cylinder (3 ± 0.5 m) with a box 1 m nearer in one sector, so
-// segmentation and triangulation meet depth steps. The box repeats every 4° of the mirror (three
-// tours on, one off), so 100 k samples (10° of mirror) already hold as many steps per sample as
-// 10 M do: a flat cost per sample then means the stages scale, not that the scene thinned out.
-// The head turns at 460 °/s, the mirror at 90 °/min, 15 000 samples/s; the recording is written
-// block by block so 10 M samples never sit in memory at once.
+// A helical scan of a room: walls at x = ±3 m and z = ±4 m, floor 1.5 m below the mirror, ceiling
+// 2.5 m above, and a shelf of boxes (0.4 m cubes every 0.6 m up the +x wall, 0.5 m proud of it),
+// so segmentation finds environment planes and objects and triangulation meets depth steps at
+// every elevation: 100 k samples (a 10° band of the mirror) hold as many steps per sample as
+// 10 M (the whole sphere, several times), and a flat cost per sample means the stages scale, not
+// that the scene thinned out. The head turns at 460 °/s, the mirror at 90 °/min, 15 000
+// samples/s; the recording is written block by block so 10 M samples never sit in memory at once.
+double room_range_m(const std::array<double, 3>& d) {
+  constexpr std::array<double, 3> kLow = {-3.0, -1.5, -4.0}, kHigh = {3.0, 2.5, 4.0};
+  double t = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (d[i] > 1e-12) t = std::min(t, kHigh[i] / d[i]);
+    if (d[i] < -1e-12) t = std::min(t, kLow[i] / d[i]);
+  }
+  // The boxes: slab test against each cube [2.1, 2.5] × [y0, y0 + 0.4] × [−0.2, 0.2].
+  for (double y0 = -1.4; y0 < 2.3; y0 += 0.6) {
+    const std::array<double, 3> lo = {2.1, y0, -0.2}, hi = {2.5, y0 + 0.4, 0.2};
+    double near = 0.0, far = t;
+    for (std::size_t i = 0; i < 3 && near <= far; ++i) {
+      if (std::abs(d[i]) < 1e-12) {
+        if (lo[i] > 0.0 || hi[i] < 0.0) near = far + 1.0;  // parallel and outside the slab
+        continue;
+      }
+      const double a = lo[i] / d[i], b = hi[i] / d[i];
+      near = std::max(near, std::min(a, b));
+      far = std::min(far, std::max(a, b));
+    }
+    if (near <= far) t = std::min(t, near);
+  }
+  return t;
+}
+
 void fill(std::vector<helix::Sample>& block, std::size_t first, std::uint64_t& lcg) {
   constexpr double kRateHz = 15000.0, kHeadDegS = 460.0, kMirrorDegS = 90.0 / 60.0;
+  static const helix::BeamGeometry beam(helix::default_rig_profile());
+  const double counts = helix::default_rig_profile().azimuth_counts_per_rev;
   for (std::size_t b = 0; b < block.size(); ++b) {
     const double t = static_cast<double>(first + b) / kRateHz;
     const double azimuth_deg = std::fmod(kHeadDegS * t, 360.0);
-    const double e2_deg = std::fmod(kMirrorDegS * t, 360.0);
     helix::Sample& s = block[b];
     s = {};
-    s.raw_e1 = static_cast<std::uint32_t>(azimuth_deg / 360.0 * 6152.0) + 1;
-    s.e2_deg = e2_deg;
+    s.raw_e1 = static_cast<std::uint32_t>(azimuth_deg / 360.0 * counts) + 1;
+    s.e2_deg = std::fmod(kMirrorDegS * t, 360.0);
+    std::array<double, 3> d{};
+    helix::BeamGeometry::xyz_m(1.0, beam.q1_rad(s.raw_e1), beam.q2_rad(s.e2_deg), d[0], d[1], d[2]);
     lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
     const double noise_m = (static_cast<double>(lcg >> 40) / 16777216.0 - 0.5) * 0.002;
-    const bool box = azimuth_deg > 80.0 && azimuth_deg < 110.0 && std::fmod(e2_deg, 4.0) > 1.0;
-    s.range_m = (box ? 2.0 : 3.0 + std::sin(azimuth_deg * 0.0174533) * 0.5) + noise_m;
+    s.range_m = room_range_m(d) + noise_m;
     s.amplitude = static_cast<std::uint8_t>(100 + (lcg >> 60));
     s.time_ns = static_cast<std::int64_t>(t * 1e9);
   }
@@ -177,11 +210,20 @@ void BM_Process(benchmark::State& state) {
   const auto samples = static_cast<std::size_t>(state.range(0));
   const helix::cli::ProcessRequest req = request(samples, "process");
   std::map<std::string, double> stage_ms;
+  nlohmann::ordered_json report;
   for (auto _ : state) {
-    const auto report = helix::cli::run_processing(req);
+    report = helix::cli::run_processing(req);
     for (const auto& [stage, ms] : report.at("timing_ms").items())
       stage_ms[stage] += ms.get<double>();
   }
+  // What the scene held, so sizes are compared on like content: triangles per sample, objects
+  // and environment planes found.
+  const double n = static_cast<double>(samples);
+  state.counters["triangles_per_sample"] = report.at("mesh").at("triangles").get<double>() / n;
+  std::size_t environment = 0;
+  for (const auto& o : report.at("objects")) environment += o.at("environment").get<bool>();
+  state.counters["environment"] = static_cast<double>(environment);
+  state.counters["objects"] = static_cast<double>(report.at("objects").size() - environment);
   state.counters["per_sample"] = benchmark::Counter(
       static_cast<double>(samples),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -217,6 +259,8 @@ void BM_ProcessVsBaseline(benchmark::State& state) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The helixscan executable's heap policy (src/cli/main.cpp), so what is timed is what runs.
+  helix::cli::keep_freed_memory_for_reuse();
   // The 10 M-sample runs take minutes on a loaded machine: the `make test` smoke run
   // (HELIX_BENCH_SMOKE, bench/CMakeLists.txt) stops at 1 M.
   std::vector<std::int64_t> sizes = {100'000, 1'000'000};
