@@ -1,8 +1,10 @@
 /// The whole `helixscan process` (read a recording → preprocess → every stage → report.json +
 /// points.ply + mesh.ply) against the least any processing must cost, measured in the same run:
 /// reading that recording and writing the same number of bytes with no processing (goal ≤ 3×).
-/// Also the cost per sample at 100 k, 1 M and 10 M samples (goal: flat) and the peak memory per
-/// sample (goal ≤ 100 bytes), measured in a forked child as its high-water RSS above its start.
+/// Also the cost per sample at 100 k, 1 M and 10 M samples (goal: flat), both for one run in a
+/// fresh process as the command makes it (BM_OneShotRun, a forked child) and for repeated runs in
+/// one warm process (BM_Process, with each stage's share), and the peak memory per sample (goal
+/// ≤ 100 bytes), the forked child's high-water RSS above its start.
 
 #include <benchmark/benchmark.h>
 #include <sys/wait.h>
@@ -171,9 +173,12 @@ long status_kib(const char* field) {
   return -1;
 }
 
-void BM_PeakMemoryPerSample(benchmark::State& state) {
+// One run as `helixscan process` makes it: a fresh process (a forked child) whose heap starts
+// cold, so every page it touches is faulted in once. Its time (the child's run, without the fork)
+// is the cost per sample a user sees; `peak_bytes_per_sample` its high-water memory.
+void BM_OneShotRun(benchmark::State& state) {
   const auto samples = static_cast<std::size_t>(state.range(0));
-  const helix::cli::ProcessRequest req = request(samples, "memory");
+  const helix::cli::ProcessRequest req = request(samples, "one-shot");
   double bytes_per_sample = -1;
   for (auto _ : state) {
     int fds[2];
@@ -185,14 +190,16 @@ void BM_PeakMemoryPerSample(benchmark::State& state) {
     if (child == 0) {
       ::close(fds[0]);
       const long start_kib = status_kib("VmRSS:");
+      const auto t = std::chrono::steady_clock::now();
       helix::cli::run_processing(req);
-      const double delta = static_cast<double>(status_kib("VmHWM:") - start_kib) * 1024.0;
-      (void)!::write(fds[1], &delta, sizeof delta);
+      const double result[2] = {seconds_since(t),
+                                static_cast<double>(status_kib("VmHWM:") - start_kib) * 1024.0};
+      (void)!::write(fds[1], result, sizeof result);
       ::_exit(0);
     }
     ::close(fds[1]);
-    double delta = -1;
-    const bool got = ::read(fds[0], &delta, sizeof delta) == static_cast<ssize_t>(sizeof delta);
+    double result[2] = {-1, -1};
+    const bool got = ::read(fds[0], result, sizeof result) == static_cast<ssize_t>(sizeof result);
     ::close(fds[0]);
     int status = 0;
     ::waitpid(child, &status, 0);
@@ -200,8 +207,12 @@ void BM_PeakMemoryPerSample(benchmark::State& state) {
       state.SkipWithError("the child run failed");
       return;
     }
-    bytes_per_sample = delta / static_cast<double>(samples);
+    state.SetIterationTime(result[0]);
+    bytes_per_sample = result[1] / static_cast<double>(samples);
   }
+  state.counters["per_sample"] = benchmark::Counter(
+      static_cast<double>(samples),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["peak_bytes_per_sample"] = bytes_per_sample;
 }
 
@@ -265,13 +276,13 @@ int main(int argc, char** argv) {
   // (HELIX_BENCH_SMOKE, bench/CMakeLists.txt) stops at 1 M.
   std::vector<std::int64_t> sizes = {100'000, 1'000'000};
   if (!std::getenv("HELIX_BENCH_SMOKE")) sizes.push_back(10'000'000);
-  // Registered in this order so the forked memory runs come first, before any worker thread.
+  // Registered in this order so the forked runs come first, before any worker thread.
   for (const auto n : sizes)
-    benchmark::RegisterBenchmark("BM_PeakMemoryPerSample", BM_PeakMemoryPerSample)
+    benchmark::RegisterBenchmark("BM_OneShotRun", BM_OneShotRun)
         ->Arg(n)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+        ->UseManualTime();
   for (const auto n : sizes)
     benchmark::RegisterBenchmark("BM_Process", BM_Process)
         ->Arg(n)

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/huge_pages.hpp"
 
 namespace helix::io {
 
@@ -15,7 +16,12 @@ std::vector<char> read_file_bytes(const std::string& path) {
   if (!in) throw Error::input(path, std::string("cannot open: ") + std::strerror(errno));
   const std::streamoff size = in.tellg();
   if (size < 0) throw Error::input(path, "cannot determine the file size");
-  std::vector<char> bytes(static_cast<std::size_t>(size));
+  // Huge pages before the first touch: a 10 M-sample recording is 400 MB, and 4 KiB faults on
+  // it cost more than decoding it (core/huge_pages.hpp).
+  std::vector<char> bytes;
+  bytes.reserve(static_cast<std::size_t>(size));
+  advise_huge_pages(bytes.data(), bytes.capacity());
+  bytes.resize(static_cast<std::size_t>(size));
   in.seekg(0);
   if (size > 0 && !in.read(bytes.data(), size)) throw Error::input(path, "read failed");
   return bytes;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/huge_pages.hpp"
 #include "io/byte_order.hpp"
 #include "io/file_util.hpp"
 
@@ -263,6 +264,7 @@ RecordingContents read_recording_bytes(std::span<const std::byte> bytes, const s
   out.recovery.header_bytes = start;
   // Bounded by the input: at most one Sample per 40 bytes present.
   out.samples.reserve((bytes.size() - start) / hxs::kSampleRecordBytes);
+  advise_huge_pages(out.samples.data(), out.samples.capacity() * sizeof(Sample));
   ChunkScanner(p, bytes.size(), out).run(start);
   if (out.end) {
     const hxs::EndTotals read{out.samples.size(), out.sample_chunks, out.gap_chunks,
