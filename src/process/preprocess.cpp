@@ -14,8 +14,9 @@ namespace helix::process {
 const ParamTable<PreprocessOptions>& PreprocessOptions::params() {
   static const ParamTable<PreprocessOptions> table = [] {
     ParamTable<PreprocessOptions> t("preprocess");
-    t.integer("max_reported_jumps", "max-reported-jumps", "", &PreprocessOptions::max_reported_jumps,
-              0, 1e6, "how many jump positions the report lists");
+    t.integer("max_reported_jumps", "max-reported-jumps", "",
+              &PreprocessOptions::max_reported_jumps, 0, 1e6,
+              "how many jump positions the report lists");
     return t;
   }();
   return table;
@@ -23,23 +24,25 @@ const ParamTable<PreprocessOptions>& PreprocessOptions::params() {
 
 namespace {
 
-constexpr std::uint16_t kNoRangeStatus =
-    sample_status::kRangeFiltered | sample_status::kWeakSignal;
+constexpr std::uint16_t kNoRangeStatus = sample_status::kRangeFiltered | sample_status::kWeakSignal;
 
 bool placeable(const Sample& s, std::uint32_t counts_per_rev) {
   return s.raw_e1 >= 1 && s.raw_e1 <= counts_per_rev &&
          (s.status & sample_status::kEncoderUnknown) == 0;
 }
 
-bool has_range(const Sample& s) { return s.range_m > 0.0 && (s.status & kNoRangeStatus) == 0; }
+bool has_range(const Sample& s) {
+  return s.range_m > 0.0 && (s.status & kNoRangeStatus) == 0;
+}
 
-}  // namespace
-
-PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& rig,
-                            const PreprocessOptions& options) {
+/// The three passes. With `owned` (the lean form), the samples are freed after pass 2 and only
+/// the points' channels are made.
+PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& rig,
+                            const PreprocessOptions& options, std::vector<Sample>* owned) {
   PreprocessOptions::params().validate(options);
   validate(rig, "rig profile");
   const auto counts = static_cast<std::uint32_t>(rig.azimuth_counts_per_rev);
+  const bool all_channels = owned == nullptr;
 
   PreprocessResult result;
   result.input_samples = samples.size();
@@ -53,10 +56,12 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
   auto range = grid.add<double>(channel::kRangeM, 0.0);
   auto e2 = grid.add<double>(channel::kE2Deg, 0.0);
   auto amplitude = grid.add<float>(channel::kAmplitude, 0.0f);
-  auto n_samples = grid.add<std::int32_t>(channel::kSamples, 0);
+  const std::span<std::int32_t> n_samples =
+      all_channels ? grid.add<std::int32_t>(channel::kSamples, 0) : std::span<std::int32_t>();
   LargeVector<std::int32_t> n_ranged(grid.size(), 0);
   // E2 of samples without a range, kept apart so a point's elevation is the mean over the samples
-  // whose ranges made it; allocated only if such samples occur.
+  // whose ranges made it; allocated only if such samples occur (and only for the e2 channel of
+  // cells without a point, which the lean form does not keep).
   LargeVector<double> e2_unranged;
 
   // Pass 2 (Table 3.3 → 3.4): consecutive samples with the same RawE1 fall into the same cell and
@@ -77,23 +82,32 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
     previous = s.raw_e1;
     const double e2_deg = unwrap_e2(s.e2_deg);
     const std::size_t k = tour * counts + (s.raw_e1 - 1);
-    ++n_samples[k];
+    if (all_channels) ++n_samples[k];
     if (has_range(s)) {
       range[k] += s.range_m;
       e2[k] += e2_deg;
       amplitude[k] += static_cast<float>(s.amplitude);
       ++n_ranged[k];
     } else {
+      ++result.no_range_samples;
+      if (!all_channels) continue;
       if (e2_unranged.empty()) e2_unranged.assign(grid.size(), 0.0);
       e2_unranged[k] += e2_deg;
-      ++result.no_range_samples;
     }
+  }
+  if (owned) {
+    // Summed into cells: the samples (40 bytes each) go before the coordinates are allocated.
+    samples = {};
+    std::vector<Sample>().swap(*owned);
   }
 
   // Pass 3 (Eqs. 3.21–3.24): averages, beam angles and Cartesian coordinates per cell. The azimuth
   // depends only on the column, so its cosine and sine come from a table (Ouster-style LUT).
-  auto q1 = grid.add<double>(channel::kQ1Rad, 0.0);
-  auto q2 = grid.add<double>(channel::kQ2Rad, std::numeric_limits<double>::quiet_NaN());
+  const std::span<double> q1 =
+      all_channels ? grid.add<double>(channel::kQ1Rad, 0.0) : std::span<double>();
+  const std::span<double> q2 =
+      all_channels ? grid.add<double>(channel::kQ2Rad, std::numeric_limits<double>::quiet_NaN())
+                   : std::span<double>();
   auto x = grid.add<double>(channel::kXM, std::numeric_limits<double>::quiet_NaN());
   auto y = grid.add<double>(channel::kYM, std::numeric_limits<double>::quiet_NaN());
   auto z = grid.add<double>(channel::kZM, std::numeric_limits<double>::quiet_NaN());
@@ -110,26 +124,46 @@ PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& r
   SlowAngleTrig q2_trig;
   for (std::size_t row = 0, k = 0; row < grid.rows(); ++row) {
     for (std::uint32_t j = 0; j < counts; ++j, ++k) {
-      q1[k] = q1_of_col[j];
-      if (n_samples[k] == 0) continue;
-      // The cell's elevation: over its ranged samples, or over all when none had a range; the
-      // channel keeps the encoder's [0, 360).
-      e2[k] = reduce_e2_deg(n_ranged[k] > 0 ? e2[k] / n_ranged[k] : e2_unranged[k] / n_samples[k]);
-      q2[k] = geometry.q2_rad(e2[k]);
+      if (all_channels) {
+        q1[k] = q1_of_col[j];
+        if (n_samples[k] == 0) continue;
+        // The cell's elevation: over its ranged samples, or over all when none had a range; the
+        // channel keeps the encoder's [0, 360).
+        e2[k] =
+            reduce_e2_deg(n_ranged[k] > 0 ? e2[k] / n_ranged[k] : e2_unranged[k] / n_samples[k]);
+        q2[k] = geometry.q2_rad(e2[k]);
+      }
       if (n_ranged[k] == 0) continue;
+      const double q2_rad =
+          all_channels ? q2[k] : geometry.q2_rad(reduce_e2_deg(e2[k] / n_ranged[k]));
       const double r = range[k] / n_ranged[k];
       range[k] = r;
       amplitude[k] /= static_cast<float>(n_ranged[k]);
       AngleTrig q2_sc;
-      q2_trig(q2[k], q2_sc.sin, q2_sc.cos);  // Q2 creeps up along the tour: rotate, don't recompute
+      q2_trig(q2_rad, q2_sc.sin,
+              q2_sc.cos);  // Q2 creeps up along the tour: rotate, don't recompute
       BeamGeometry::xyz_m(r, q1_trig[j], q2_sc, x[k], y[k], z[k]);
       valid[k] = 1;
       ++result.points;
       result.averaged_from_samples += static_cast<std::uint64_t>(n_ranged[k]);
     }
   }
+  if (!all_channels) grid.remove(channel::kE2Deg);  // a sum of elevations; no stage reads it
   result.grid = std::move(grid);
   return result;
+}
+
+}  // namespace
+
+PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& rig,
+                            const PreprocessOptions& options) {
+  return run_passes(samples, rig, options, nullptr);
+}
+
+PreprocessResult preprocess_points(std::vector<Sample>&& samples, const RigProfile& rig,
+                                   const PreprocessOptions& options) {
+  std::vector<Sample> owned = std::move(samples);
+  return run_passes(owned, rig, options, &owned);
 }
 
 }  // namespace helix::process

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "core/grid.hpp"
 #include "core/jump_counter.hpp"
@@ -32,8 +33,18 @@ struct PreprocessResult {
   std::uint64_t points = 0;                 ///< cells with a valid point
 };
 
-/// Runs 3.3.1 on a sample stream in acquisition order.
+/// Runs 3.3.1 on a sample stream in acquisition order. The grid holds every channel of
+/// grid.hpp preprocessing makes: range_m, e2_deg, amplitude, samples, q1_rad, q2_rad, x_m, y_m,
+/// z_m, valid.
 PreprocessResult preprocess(std::span<const Sample> samples, const RigProfile& rig,
                             const PreprocessOptions& options = {});
+
+/// The same for a whole scan at the least peak memory, as `helixscan process` and the web run it:
+/// takes the samples over and frees them once they are summed into cells (before the coordinates
+/// are allocated), and leaves only the channels the stages and outputs read — range_m, amplitude,
+/// x_m, y_m, z_m, valid — so the beam angles, E2 and per-cell sample counts are never allocated
+/// (28 bytes a cell). The points and the report figures are those of the overload above.
+PreprocessResult preprocess_points(std::vector<Sample>&& samples, const RigProfile& rig,
+                                   const PreprocessOptions& options = {});
 
 }  // namespace helix::process

@@ -29,14 +29,13 @@ void read_raw(const ScanInput& in, const PreprocessOptions& options, ProcessedSc
   scan.read_times.emplace_back("read", ms_since(t));
   if (progress) progress(1);
   t = std::chrono::steady_clock::now();
-  scan.pre = preprocess(raw.samples, raw.rig, options);
-  // No stage and no output reads the beam angles, E2 or the per-cell sample counts: 28 bytes a
-  // cell (15 a sample) less for every stage after (bench_process, peak memory).
-  for (const auto name : {channel::kQ1Rad, channel::kQ2Rad, channel::kE2Deg, channel::kSamples})
-    scan.pre->grid.remove(name);
+  const std::size_t samples = raw.samples.size();
+  // No stage and no output reads the beam angles, E2 or the per-cell sample counts, and the
+  // samples are not needed once summed into cells: the lean form frees them before the
+  // coordinates exist and never makes those channels (bench_process, peak memory).
+  scan.pre = preprocess_points(std::move(raw.samples), raw.rig, options);
   scan.read_times.emplace_back("preprocess", ms_since(t));
-  scan.input = {raw.path, io::raw_format_name(raw.format), raw.samples.size(), raw.gaps,
-                raw.lost_samples};
+  scan.input = {raw.path, io::raw_format_name(raw.format), samples, raw.gaps, raw.lost_samples};
   scan.rig = raw.rig;
 }
 

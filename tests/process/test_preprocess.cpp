@@ -61,7 +61,8 @@ TEST(Preprocess, Table33AveragesToTable34) {
 TEST(Preprocess, ConversionEquationsOnHandWorkedValues) {
   // RawE1 769 → Q1 = 769 × 360 / 6152 = 45° (Eq. 3.21); E2 15° × 2 → Q2 = 30°; r = 2 m.
   // x = 2 cos30° cos45° = 1.2247449, y = 2 sin30° = 1, z = 2 cos30° sin45° = 1.2247449.
-  const auto r = preprocess(std::vector<Sample>{make(769, 2000.0, 15.0, 100)}, default_rig_profile());
+  const auto r =
+      preprocess(std::vector<Sample>{make(769, 2000.0, 15.0, 100)}, default_rig_profile());
   const std::size_t k = 768;
   EXPECT_NEAR(r.grid.get<double>(channel::kQ1Rad)[k], std::numbers::pi / 4, 1e-12);
   EXPECT_NEAR(r.grid.get<double>(channel::kQ2Rad)[k], std::numbers::pi / 6, 1e-12);
@@ -85,7 +86,7 @@ TEST(Preprocess, MissingCountsAreHolesNeverShifts) {
   const auto r = preprocess(s, default_rig_profile());
   const auto valid = r.grid.get<std::uint8_t>(channel::kValid);
   const auto range = r.grid.get<double>(channel::kRangeM);
-  EXPECT_EQ(valid[3], 0);  // count 4 was skipped: its cell stays empty
+  EXPECT_EQ(valid[3], 0);             // count 4 was skipped: its cell stays empty
   EXPECT_DOUBLE_EQ(range[4], 1.004);  // count 5 is in its own column
   EXPECT_DOUBLE_EQ(range[5], 1.005);
   EXPECT_EQ(r.jumps.jumps, 1u);
@@ -115,7 +116,7 @@ TEST(Preprocess, SamplesWithoutRangeDoNotEnterTheAverage) {
   EXPECT_DOUBLE_EQ(r.grid.get<double>(channel::kRangeM)[9], 2.0);
   EXPECT_DOUBLE_EQ(r.grid.get<double>(channel::kE2Deg)[9], 1.0);
   EXPECT_FLOAT_EQ(r.grid.get<float>(channel::kAmplitude)[9], 40.0f);
-  EXPECT_EQ(r.grid.get<std::uint8_t>(channel::kValid)[10], 0);  // only a zero range there
+  EXPECT_EQ(r.grid.get<std::uint8_t>(channel::kValid)[10], 0);     // only a zero range there
   EXPECT_DOUBLE_EQ(r.grid.get<double>(channel::kE2Deg)[10], 1.2);  // but its angle is known
   EXPECT_EQ(r.no_range_samples, 2u);
   EXPECT_EQ(r.averaged_from_samples, 1u);
@@ -157,11 +158,11 @@ TEST(Preprocess, EveryPointMatchesTheDirectEquationsOnALongHelix) {
     if (!valid[k]) continue;
     const double q1 = static_cast<double>(k % 6152 + 1) * 360.0 / 6152.0 * std::numbers::pi / 180;
     const double q2 = 2.0 * e2[k] * std::numbers::pi / 180;
-    worst = std::max(worst, std::fabs(g.get<double>(channel::kXM)[k] -
-                                      range[k] * std::cos(q2) * std::cos(q1)));
+    worst = std::max(
+        worst, std::fabs(g.get<double>(channel::kXM)[k] - range[k] * std::cos(q2) * std::cos(q1)));
     worst = std::max(worst, std::fabs(g.get<double>(channel::kYM)[k] - range[k] * std::sin(q2)));
-    worst = std::max(worst, std::fabs(g.get<double>(channel::kZM)[k] -
-                                      range[k] * std::cos(q2) * std::sin(q1)));
+    worst = std::max(
+        worst, std::fabs(g.get<double>(channel::kZM)[k] - range[k] * std::cos(q2) * std::sin(q1)));
   }
   EXPECT_LT(worst, 1e-11);
   EXPECT_EQ(r.jumps.jumps, 0u);
@@ -247,6 +248,50 @@ TEST(Preprocess, AScanWhoseE2RunsThroughZeroHasContinuousTrueElevations) {
                 1e-4);
     EXPECT_NEAR(previous, factor * 15.0 * std::numbers::pi / 180, 1e-3);
     EXPECT_GT(cells, 10000u);
+  }
+}
+
+TEST(Preprocess, ThePointsFormGivesTheSamePointsWithOnlyTheirChannels) {
+  // A helix across the E2 wrap with jumps, unranged and unplaceable samples: every case of the
+  // three passes.
+  std::vector<Sample> s;
+  for (int i = 0; i < 30000; ++i) {
+    const double t = i / 15000.0;
+    const double azimuth_deg = std::fmod(460.0 * t, 360.0);
+    Sample x = make(static_cast<std::uint32_t>(azimuth_deg / 360.0 * 6152.0) + 1,
+                    2500.0 + 300.0 * std::sin(i * 0.001), std::fmod(359.0 + 1.5 * t, 360.0), 90);
+    if (i % 97 == 0) x.status = sample_status::kWeakSignal;
+    if (i % 1000 == 7) x.raw_e1 = 0;
+    if (i % 13 == 0) continue;  // a skipped count: a jump, and a hole
+    s.push_back(x);
+  }
+  const PreprocessResult full = preprocess(s, default_rig_profile());
+  std::vector<Sample> owned = s;
+  const PreprocessResult lean = preprocess_points(std::move(owned), default_rig_profile());
+  EXPECT_TRUE(owned.empty());  // taken over and freed
+  EXPECT_GT(full.no_range_samples, 0u);
+  EXPECT_GT(full.unplaced_samples, 0u);
+  EXPECT_GT(full.jumps.jumps, 0u);
+  EXPECT_EQ(lean.points, full.points);
+  EXPECT_EQ(lean.input_samples, full.input_samples);
+  EXPECT_EQ(lean.averaged_from_samples, full.averaged_from_samples);
+  EXPECT_EQ(lean.no_range_samples, full.no_range_samples);
+  EXPECT_EQ(lean.unplaced_samples, full.unplaced_samples);
+  EXPECT_EQ(lean.jumps.jumps, full.jumps.jumps);
+  EXPECT_EQ(lean.jumps.tours, full.jumps.tours);
+  const Grid &a = full.grid, &b = lean.grid;
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.cols(), b.cols());
+  for (const auto name : {channel::kQ1Rad, channel::kQ2Rad, channel::kE2Deg, channel::kSamples})
+    EXPECT_FALSE(b.has(name)) << name;
+  const auto valid_a = a.get<std::uint8_t>(channel::kValid);
+  const auto valid_b = b.get<std::uint8_t>(channel::kValid);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(valid_a[k], valid_b[k]) << k;
+    if (!valid_a[k]) continue;
+    for (const auto name : {channel::kXM, channel::kYM, channel::kZM, channel::kRangeM})
+      ASSERT_EQ(a.get<double>(name)[k], b.get<double>(name)[k]) << name << " at " << k;
+    ASSERT_EQ(a.get<float>(channel::kAmplitude)[k], b.get<float>(channel::kAmplitude)[k]) << k;
   }
 }
 
