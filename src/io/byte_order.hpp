@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
-#include <utility>
 #include <type_traits>
+#include <utility>
 
 namespace helix::io::le {
 
@@ -72,7 +72,6 @@ inline double get_f64(const unsigned char* p) {
 // Either byte order, for formats that declare theirs (PLY's binary_big_endian).
 namespace helix::io::bin {
 
-
 template <class T>
 T byte_swap(T v) {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -83,12 +82,19 @@ T byte_swap(T v) {
   return v;
 }
 
+/// Stores v little-endian at p (no alignment needed); returns the byte after it.
+template <class T>
+char* put_le(char* p, T v) {
+  if constexpr (std::endian::native == std::endian::big) v = byte_swap(v);
+  std::memcpy(p, &v, sizeof(T));
+  return p + sizeof(T);
+}
+
 /// Appends v in little-endian byte order.
 template <class T>
 void append_le(std::string& out, T v) {
-  if constexpr (std::endian::native == std::endian::big) v = byte_swap(v);
   char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
+  put_le(b, v);
   out.append(b, sizeof(T));
 }
 

@@ -8,6 +8,15 @@
 
 namespace helix::io {
 
+namespace {
+
+// The binary records of ply_header's elements.
+constexpr std::size_t kVertexBytes =
+    3 * 4 + 1 + 1 + 3 * 4;                     // x y z; amplitude noisy; segment tour count
+constexpr std::size_t kFaceBytes = 1 + 3 * 4;  // count, three indices
+
+}  // namespace
+
 std::string ply_header(const PointCloud& cloud, const PlyWriteOptions& options) {
   // The classic type names (float, uchar, int) of the original PLY description: every reader
   // knows them (CloudCompare, MeshLab, Open3D, PCL), some old ones not float32/uint8/int32.
@@ -80,18 +89,25 @@ void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions
       sink.maybe_flush();
     }
   } else {
+    // Each record packed in a local array and appended once: one append per value was most of
+    // the writer's time on 10 M points (bench_process, ns_write).
     for (std::size_t i = 0; i < n; ++i) {
-      for (const float c : cloud.positions_m[i]) bin::append_le(buf, c);
-      bin::append_le(buf, cloud.amplitude[i]);
-      bin::append_le(buf, cloud.noisy[i]);
-      bin::append_le(buf, cloud.segment[i]);
-      bin::append_le(buf, cloud.tour[i]);
-      bin::append_le(buf, cloud.count[i]);
+      char v[kVertexBytes];
+      char* p = v;
+      for (const float c : cloud.positions_m[i]) p = bin::put_le(p, c);
+      p = bin::put_le(p, cloud.amplitude[i]);
+      p = bin::put_le(p, cloud.noisy[i]);
+      p = bin::put_le(p, cloud.segment[i]);
+      p = bin::put_le(p, cloud.tour[i]);
+      bin::put_le(p, cloud.count[i]);
+      buf.append(v, kVertexBytes);
       sink.maybe_flush();
     }
     for (const auto& f : cloud.faces) {
-      bin::append_le(buf, std::uint8_t{3});
-      for (const std::uint32_t v : f) bin::append_le(buf, static_cast<std::int32_t>(v));
+      char r[kFaceBytes];
+      char* p = bin::put_le(r, std::uint8_t{3});
+      for (const std::uint32_t v : f) p = bin::put_le(p, static_cast<std::int32_t>(v));
+      buf.append(r, kFaceBytes);
       sink.maybe_flush();
     }
     for (const auto& e : cloud.edges) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "process/plane_fit.hpp"
 #include "process/segment_cells.hpp"
@@ -97,10 +98,14 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
   const int max_attempts = 2 * o.env_max_planes + 2;
   for (int attempt = 0;
        attempt < max_attempts && static_cast<int>(planes.size()) < o.env_max_planes; ++attempt) {
-    candidates.clear();
-    for (std::size_t k = 0; k < n; ++k)
-      if (c.usable[k] && env[k] < 0 && !tried[k])
-        candidates.push_back(static_cast<std::uint32_t>(k));
+    // The free cells: built once, then only thinned (in order, so the draws stay the same) — a
+    // pass over the whole grid per attempt was a quarter of this stage.
+    if (attempt == 0) {
+      for (std::size_t k = 0; k < n; ++k)
+        if (c.usable[k]) candidates.push_back(static_cast<std::uint32_t>(k));
+    } else {
+      std::erase_if(candidates, [&](std::uint32_t k) { return env[k] >= 0 || tried[k]; });
+    }
     if (candidates.size() < std::max<std::size_t>(3, min_piece)) break;
     auto pick = [&](std::size_t m) {
       return std::uniform_int_distribution<std::size_t>(0, m - 1)(rng);
@@ -132,8 +137,12 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       if (nn.norm() < 1e-12) continue;
       nn.normalize();
       const Plane p{nn, nn.dot(pa)};
-      std::size_t score = 0;
-      for (const auto& q : sample) score += p.distance(q) < tol;
+      // Scored until it can no longer beat the best: the same winner as scoring all, sooner.
+      std::size_t score = 0, left = sample.size();
+      for (const auto& q : sample) {
+        score += p.distance(q) < tol;
+        if (score + --left <= best_score) break;
+      }
       if (score > best_score) {
         best_score = score;
         best = p;
@@ -148,14 +157,13 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
         if (best.distance(q) < tol) acc.add(q);
       if (acc.count() >= 3) best = from_fit(acc.fit());
     }
-    for (int it = 0; it < 2; ++it) {
+    {
       PlaneAccumulator acc;
-      for (const std::uint32_t k : candidates) {
-        inlier[k] = best.distance(c.point(k)) < tol;
-        if (inlier[k]) acc.add(c.point(k));
-      }
-      if (acc.count() >= 3 && it == 0) best = from_fit(acc.fit());
+      for (const std::uint32_t k : candidates)
+        if (best.distance(c.point(k)) < tol) acc.add(c.point(k));
+      if (acc.count() >= 3) best = from_fit(acc.fit());
     }
+    for (const std::uint32_t k : candidates) inlier[k] = best.distance(c.point(k)) < tol;
     // Connected parts of the inliers over the grid's links.
     for (const std::uint32_t k : candidates)
       if (inlier[k]) uf.reset(k);
@@ -175,10 +183,14 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       }
     // The parts that count: the largest, and others big enough and not a thin strip (σ across
     // ≥ the tolerance) — a strip is where the plane merely crosses another surface.
+    // Only parts that may count are summed: the largest is kept anyway, and one smaller than
+    // min_piece never is (the largest part is most of the inliers: summing it was half the
+    // stage's time).
     std::vector<PlaneAccumulator> parts;
     for (const std::uint32_t k : candidates) {
       if (!inlier[k]) continue;
       const std::uint32_t root = uf.find(k);
+      if (root == largest || uf.size_of_root(root) < min_piece) continue;
       if (part_of[root] < 0) {
         part_of[root] = static_cast<std::int32_t>(parts.size());
         parts.emplace_back();
@@ -187,10 +199,11 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     }
     std::vector<std::uint8_t> part_kept(parts.size());
     for (std::size_t i = 0; i < parts.size(); ++i)
-      part_kept[i] = parts[i].count() >= min_piece && parts[i].in_plane_sigma_m()[1] >= tol;
+      part_kept[i] = parts[i].in_plane_sigma_m()[1] >= tol;
     auto kept = [&](std::uint32_t k) {
       const std::uint32_t root = uf.find(k);
-      return root == largest || part_kept[static_cast<std::size_t>(part_of[root])];
+      return root == largest ||
+             (part_of[root] >= 0 && part_kept[static_cast<std::size_t>(part_of[root])]);
     };
     std::vector<std::uint32_t> kept_cells;
     for (const std::uint32_t k : candidates)

@@ -7,14 +7,6 @@
 
 namespace helix::process {
 
-void PlaneAccumulator::add(const Eigen::Vector3d& p) {
-  if (n_ == 0) shift_ = p;
-  const Eigen::Vector3d q = p - shift_;
-  ++n_;
-  sum_ += q;
-  sum_sq_ += q * q.transpose();
-}
-
 void PlaneAccumulator::merge(const PlaneAccumulator& other) {
   if (other.n_ == 0) return;
   if (n_ == 0) {

@@ -26,7 +26,14 @@ PlaneFit fit_plane(std::span<const Eigen::Vector3d> points);
 /// point so the covariance keeps its precision far from the origin.
 class PlaneAccumulator {
  public:
-  void add(const Eigen::Vector3d& p);
+  // Inline: segmentation adds every inlier of every RANSAC plane, millions per scan.
+  void add(const Eigen::Vector3d& p) {
+    if (n_ == 0) shift_ = p;
+    const Eigen::Vector3d q = p - shift_;
+    ++n_;
+    sum_ += q;
+    sum_sq_ += q * q.transpose();
+  }
   void merge(const PlaneAccumulator& other);
   std::size_t count() const { return n_; }
   Eigen::Vector3d centroid() const;
