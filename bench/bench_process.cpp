@@ -18,8 +18,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -135,11 +137,11 @@ struct Baseline {
   std::vector<std::pair<std::string, std::uintmax_t>> files;
   std::string bytes;
 
-  explicit Baseline(const nlohmann::ordered_json& report) {
+  /// The sizes of the goal's outputs (report, points, mesh) of a run that wrote them to `dir`.
+  explicit Baseline(const fs::path& dir) {
     std::uintmax_t largest = 0;
-    for (const char* key : {"report", "points", "mesh"}) {
-      const std::string path = report.at("outputs").at(key).get<std::string>();
-      files.emplace_back(fs::path(path).filename().string(), fs::file_size(path));
+    for (const char* name : {"report.json", "points.ply", "mesh.ply"}) {
+      files.emplace_back(name, fs::file_size(dir / name));
       largest = std::max(largest, files.back().second);
     }
     bytes.assign(largest, 'x');
@@ -156,9 +158,7 @@ struct Baseline {
   }
 };
 
-// Peak memory of one whole process run, in a forked child (so what the benchmark process holds,
-// and what earlier runs left in its heap, do not count): VmHWM at the end minus VmRSS at the
-// start. Registered first (main) so the parent has no worker threads yet when it forks.
+// A field of /proc/self/status in KiB (VmRSS, VmHWM), -1 when absent.
 long status_kib(const char* field) {
   std::ifstream in("/proc/self/status");
   std::string key;
@@ -173,47 +173,64 @@ long status_kib(const char* field) {
   return -1;
 }
 
-// One run as `helixscan process` makes it: a fresh process (a forked child) whose heap starts
-// cold, so every page it touches is faulted in once. Its time (the child's run, without the fork)
-// is the cost per sample a user sees; `peak_bytes_per_sample` its high-water memory.
+// Runs `body` in a forked child (a fresh heap: every page it touches is faulted in once, as in a
+// new process) and returns the seconds `body` took and the child's high-water RSS above its start
+// in bytes; nullopt when the child failed. Only before any worker thread exists (main registers
+// these runs first).
+std::optional<std::array<double, 2>> in_child(const std::function<void()>& body) {
+  int fds[2];
+  if (::pipe(fds) != 0) return std::nullopt;
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::close(fds[0]);
+    const long start_kib = status_kib("VmRSS:");
+    const auto t = std::chrono::steady_clock::now();
+    body();
+    const double result[2] = {seconds_since(t),
+                              static_cast<double>(status_kib("VmHWM:") - start_kib) * 1024.0};
+    (void)!::write(fds[1], result, sizeof result);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::array<double, 2> result{-1, -1};
+  const bool got =
+      ::read(fds[0], result.data(), sizeof result) == static_cast<ssize_t>(sizeof result);
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return result;
+}
+
+// One run as `helixscan process` makes it, in a fresh process: its time per sample, its peak
+// memory, and `x_baseline` against the baseline run the same way (a fresh process reading the
+// recording and writing the outputs' bytes), alternating in each iteration.
 void BM_OneShotRun(benchmark::State& state) {
   const auto samples = static_cast<std::size_t>(state.range(0));
   const helix::cli::ProcessRequest req = request(samples, "one-shot");
-  double bytes_per_sample = -1;
+  double bytes_per_sample = -1, process_s = 0, baseline_s = 0;
   for (auto _ : state) {
-    int fds[2];
-    if (::pipe(fds) != 0) {
-      state.SkipWithError("pipe failed");
-      return;
-    }
-    const pid_t child = ::fork();
-    if (child == 0) {
-      ::close(fds[0]);
-      const long start_kib = status_kib("VmRSS:");
-      const auto t = std::chrono::steady_clock::now();
-      helix::cli::run_processing(req);
-      const double result[2] = {seconds_since(t),
-                                static_cast<double>(status_kib("VmHWM:") - start_kib) * 1024.0};
-      (void)!::write(fds[1], result, sizeof result);
-      ::_exit(0);
-    }
-    ::close(fds[1]);
-    double result[2] = {-1, -1};
-    const bool got = ::read(fds[0], result, sizeof result) == static_cast<ssize_t>(sizeof result);
-    ::close(fds[0]);
-    int status = 0;
-    ::waitpid(child, &status, 0);
-    if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const auto run = in_child([&] { helix::cli::run_processing(req); });
+    if (!run) {
       state.SkipWithError("the child run failed");
       return;
     }
-    state.SetIterationTime(result[0]);
-    bytes_per_sample = result[1] / static_cast<double>(samples);
+    const Baseline baseline(req.output_dir);
+    const auto base = in_child([&] { baseline.run(req.input, work_dir() / "one-shot-baseline"); });
+    if (!base) {
+      state.SkipWithError("the baseline child failed");
+      return;
+    }
+    state.SetIterationTime((*run)[0]);
+    process_s += (*run)[0];
+    baseline_s += (*base)[0];
+    bytes_per_sample = (*run)[1] / static_cast<double>(samples);
   }
   state.counters["per_sample"] = benchmark::Counter(
       static_cast<double>(samples),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["peak_bytes_per_sample"] = bytes_per_sample;
+  state.counters["x_baseline"] = process_s / baseline_s;
 }
 
 // The whole process, per sample.
@@ -250,7 +267,8 @@ void BM_Process(benchmark::State& state) {
 void BM_ProcessVsBaseline(benchmark::State& state) {
   const auto samples = static_cast<std::size_t>(state.range(0));
   const helix::cli::ProcessRequest req = request(samples, "ratio");
-  const Baseline baseline(helix::cli::run_processing(req));
+  helix::cli::run_processing(req);
+  const Baseline baseline(req.output_dir);
   double process_s = 0, baseline_s = 0;
   for (auto _ : state) {
     auto t = std::chrono::steady_clock::now();
