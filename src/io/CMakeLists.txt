@@ -32,5 +32,5 @@ helix_library(io
     organized_scan.cpp
     organized_summary.cpp
   PUBLIC_DEPS helix_core
-  PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf
+  PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf TBB::tbb
 )

@@ -1,5 +1,10 @@
 #include "io/ply_writer.hpp"
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+
 #include "core/error.hpp"
 #include "io/byte_order.hpp"
 #include "io/chunked_out.hpp"
@@ -14,6 +19,30 @@ namespace {
 constexpr std::size_t kVertexBytes =
     3 * 4 + 1 + 1 + 3 * 4;                     // x y z; amplitude noisy; segment tour count
 constexpr std::size_t kFaceBytes = 1 + 3 * 4;  // count, three indices
+
+// Fixed-size binary records, encoded in parallel blocks and written in order (the same bytes for
+// any thread count). Encoding, not the write, was the writer's time on 10 M points
+// (bench_process, ns_write); a round of blocks is a few MiB, so memory stays flat.
+template <class Encode>
+void write_records(ChunkedOut& sink, std::size_t count, std::size_t record_bytes,
+                   const Encode& encode) {
+  constexpr std::size_t kBlock = std::size_t{1} << 15, kRound = 8;
+  std::array<std::string, kRound> blocks;
+  for (std::size_t first = 0; first < count; first += kBlock * kRound) {
+    const std::size_t n_blocks = std::min(kRound, (count - first + kBlock - 1) / kBlock);
+    tbb::parallel_for(std::size_t{0}, n_blocks, [&](std::size_t b) {
+      const std::size_t begin = first + b * kBlock, end = std::min(count, begin + kBlock);
+      std::string& out = blocks[b];
+      out.resize((end - begin) * record_bytes);
+      char* p = out.data();
+      for (std::size_t i = begin; i < end; ++i, p += record_bytes) encode(i, p);
+    });
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+      sink.buf() += blocks[b];
+      sink.maybe_flush();
+    }
+  }
+}
 
 }  // namespace
 
@@ -89,27 +118,18 @@ void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions
       sink.maybe_flush();
     }
   } else {
-    // Each record packed in a local array and appended once: one append per value was most of
-    // the writer's time on 10 M points (bench_process, ns_write).
-    for (std::size_t i = 0; i < n; ++i) {
-      char v[kVertexBytes];
-      char* p = v;
+    write_records(sink, n, kVertexBytes, [&](std::size_t i, char* p) {
       for (const float c : cloud.positions_m[i]) p = bin::put_le(p, c);
       p = bin::put_le(p, cloud.amplitude[i]);
       p = bin::put_le(p, cloud.noisy[i]);
       p = bin::put_le(p, cloud.segment[i]);
       p = bin::put_le(p, cloud.tour[i]);
       bin::put_le(p, cloud.count[i]);
-      buf.append(v, kVertexBytes);
-      sink.maybe_flush();
-    }
-    for (const auto& f : cloud.faces) {
-      char r[kFaceBytes];
-      char* p = bin::put_le(r, std::uint8_t{3});
-      for (const std::uint32_t v : f) p = bin::put_le(p, static_cast<std::int32_t>(v));
-      buf.append(r, kFaceBytes);
-      sink.maybe_flush();
-    }
+    });
+    write_records(sink, cloud.faces.size(), kFaceBytes, [&](std::size_t i, char* p) {
+      p = bin::put_le(p, std::uint8_t{3});
+      for (const std::uint32_t v : cloud.faces[i]) p = bin::put_le(p, static_cast<std::int32_t>(v));
+    });
     for (const auto& e : cloud.edges) {
       for (const std::uint32_t v : e) bin::append_le(buf, static_cast<std::int32_t>(v));
       sink.maybe_flush();

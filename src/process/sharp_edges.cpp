@@ -1,8 +1,12 @@
 #include "process/sharp_edges.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -12,6 +16,8 @@
 namespace helix::process {
 
 namespace {
+
+constexpr std::size_t kBlock = std::size_t{1} << 15;  // triangles per parallel block
 
 Eigen::Vector3d position(const Mesh& m, std::uint32_t v) {
   const auto& p = m.vertices_m[v];
@@ -35,13 +41,15 @@ SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad) {
   // for a degenerate triangle.
   using Normal = Eigen::Vector3f;
   std::vector<Normal> normal(nt);
-  for (std::size_t t = 0; t < nt; ++t) {
-    const auto& tri = mesh.triangles[t];
-    const Eigen::Vector3d a = position(mesh, tri[0]);
-    const Eigen::Vector3d n = (position(mesh, tri[1]) - a).cross(position(mesh, tri[2]) - a);
-    const double len = n.norm();
-    normal[t] = len > 0 ? Normal((n / len).cast<float>()) : Normal::Zero();
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, kBlock), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t < range.end(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      const Eigen::Vector3d a = position(mesh, tri[0]);
+      const Eigen::Vector3d n = (position(mesh, tri[1]) - a).cross(position(mesh, tri[2]) - a);
+      const double len = n.norm();
+      normal[t] = len > 0 ? Normal((n / len).cast<float>()) : Normal::Zero();
+    }
+  });
 
   // Vertex → triangles (counting sort: compressed rows). Placing triangle t at first[v]++ leaves
   // first[v] at the start of v + 1's row; one shift back restores it, with no second index array.
@@ -55,25 +63,33 @@ SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad) {
   for (std::size_t v = nv; v > 0; --v) first[v] = first[v - 1];
   first[0] = 0;
 
-  // Each edge (a, b) of triangle t against every later triangle around a that also holds b.
+  // Each edge (a, b) of triangle t against every later triangle around a that also holds b; in
+  // fixed blocks of triangles (parallel), joined in block order and sorted, so the result is the
+  // same for any thread count.
   const auto cos_limit = static_cast<float>(std::cos(angle_rad));
-  SharpFeatures f;
-  for (std::size_t t = 0; t < nt; ++t) {
-    if (normal[t].isZero()) continue;
-    const auto& tri = mesh.triangles[t];
-    for (int e = 0; e < 3; ++e) {
-      const std::uint32_t a = tri[static_cast<std::size_t>(e)];
-      const std::uint32_t b = tri[static_cast<std::size_t>((e + 1) % 3)];
-      for (std::uint32_t q = first[a]; q < first[a + 1]; ++q) {
-        const std::uint32_t u = tris[q];
-        if (u <= t || normal[u].isZero()) continue;
-        const auto& other = mesh.triangles[u];
-        if (other[0] != b && other[1] != b && other[2] != b) continue;
-        if (normal[t].dot(normal[u]) < cos_limit)
-          f.edges.push_back({std::min(a, b), std::max(a, b)});
+  const std::size_t blocks = (nt + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> found(blocks);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t block) {
+    auto& edges = found[block];
+    for (std::size_t t = block * kBlock; t < std::min(nt, (block + 1) * kBlock); ++t) {
+      if (normal[t].isZero()) continue;
+      const auto& tri = mesh.triangles[t];
+      for (int e = 0; e < 3; ++e) {
+        const std::uint32_t a = tri[static_cast<std::size_t>(e)];
+        const std::uint32_t b = tri[static_cast<std::size_t>((e + 1) % 3)];
+        for (std::uint32_t q = first[a]; q < first[a + 1]; ++q) {
+          const std::uint32_t u = tris[q];
+          if (u <= t || normal[u].isZero()) continue;
+          const auto& other = mesh.triangles[u];
+          if (other[0] != b && other[1] != b && other[2] != b) continue;
+          if (normal[t].dot(normal[u]) < cos_limit)
+            edges.push_back({std::min(a, b), std::max(a, b)});
+        }
       }
     }
-  }
+  });
+  SharpFeatures f;
+  for (const auto& edges : found) f.edges.insert(f.edges.end(), edges.begin(), edges.end());
   std::sort(f.edges.begin(), f.edges.end());
   f.edges.erase(std::unique(f.edges.begin(), f.edges.end()), f.edges.end());
 
