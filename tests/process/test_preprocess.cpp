@@ -19,6 +19,13 @@ Sample make(std::uint32_t raw_e1, double range_mm, double e2_deg, int amplitude)
   return s;
 }
 
+// Sample i of a helix: the head at 460 °/s sampled at 15 kHz, a range wavering around 2.5 m.
+Sample helix_sample(int i, double e2_deg) {
+  const double azimuth_deg = std::fmod(460.0 * (i / 15000.0), 360.0);
+  return make(static_cast<std::uint32_t>(azimuth_deg / 360.0 * 6152.0) + 1,
+              2500.0 + 300.0 * std::sin(i * 0.001), e2_deg, 90);
+}
+
 // Table 3.4 prints its averages cut (not rounded) to the digits shown.
 double truncated(double v, int decimals) {
   const double scale = std::pow(10.0, decimals);
@@ -142,11 +149,7 @@ TEST(Preprocess, EveryPointMatchesTheDirectEquationsOnALongHelix) {
   // directly.
   std::vector<Sample> s;
   for (int i = 0; i < 40000; ++i) {
-    const double t = i / 15000.0;
-    const double azimuth_deg = std::fmod(460.0 * t, 360.0);
-    Sample x = make(static_cast<std::uint32_t>(azimuth_deg / 360.0 * 6152.0) + 1,
-                    2500.0 + 300.0 * std::sin(i * 0.001), -20.0 + 1.5 * t, 90);
-    s.push_back(x);
+    s.push_back(helix_sample(i, -20.0 + 1.5 * (i / 15000.0)));
   }
   const auto r = preprocess(s, default_rig_profile());
   const Grid& g = r.grid;
@@ -256,10 +259,7 @@ TEST(Preprocess, ThePointsFormGivesTheSamePointsWithOnlyTheirChannels) {
   // three passes.
   std::vector<Sample> s;
   for (int i = 0; i < 30000; ++i) {
-    const double t = i / 15000.0;
-    const double azimuth_deg = std::fmod(460.0 * t, 360.0);
-    Sample x = make(static_cast<std::uint32_t>(azimuth_deg / 360.0 * 6152.0) + 1,
-                    2500.0 + 300.0 * std::sin(i * 0.001), std::fmod(359.0 + 1.5 * t, 360.0), 90);
+    Sample x = helix_sample(i, std::fmod(359.0 + 1.5 * (i / 15000.0), 360.0));
     if (i % 97 == 0) x.status = sample_status::kWeakSignal;
     if (i % 1000 == 7) x.raw_e1 = 0;
     if (i % 13 == 0) continue;  // a skipped count: a jump, and a hole
