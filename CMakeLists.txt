@@ -36,6 +36,8 @@ if(HELIX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(HelixPch)  # after the sanitizer flags: a shared PCH is built with the flags of its users
+
 # Lower layers first; a layer never includes a higher one (see docs/architecture.md).
 foreach(layer core io device acquire process web cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)

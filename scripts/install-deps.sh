@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
-  g++ clang libclang-rt-14-dev libfuzzer-14-dev
+  g++ clang lld libclang-rt-14-dev libfuzzer-14-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libnanoflann-dev libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev

@@ -2,14 +2,46 @@
 set(HELIX_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
     "Folder of the real-sensor scans (../shared/data/real)")
 
+# Under the sanitizers the test files themselves are built at -O0: clang's -O1 pass over the
+# gtest macros costs twice the compile time, while the code under test (src/ libraries, and any
+# non-test source a test compiles in, e.g. bench/noise_truth.cpp) keeps the build type's -O1.
+# ASan and UBSan check -O0 code at least as thoroughly.
+if(HELIX_SANITIZE)
+  set(HELIX_TEST_OPTIONS -O0)
+endif()
+
+# One PCH for every test executable (cmake/HelixPch.cmake): gtest, nlohmann/json and Eigen are
+# parsed once per build instead of once per test file.
+set(HELIX_TEST_HEADER_LIBS GTest::gtest nlohmann_json::nlohmann_json Eigen3::Eigen)
+if(HELIX_PCH_TESTS)
+  helix_pch_target(helix_test_pch
+    HEADERS <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> ${HELIX_PCH_STD_HEADERS}
+    LIBS ${HELIX_TEST_HEADER_LIBS}
+    OPTIONS ${HELIX_TEST_OPTIONS})
+endif()
+
 function(helix_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
+    ${HELIX_TEST_HEADER_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HELIX_SHARED_DATA_DIR="${HELIX_SHARED_DATA_DIR}")
+  target_compile_options(${name} PRIVATE ${HELIX_TEST_OPTIONS})
+  if(HELIX_PCH_TESTS)
+    target_precompile_headers(${name} REUSE_FROM helix_test_pch)
+  endif()
+  # A source from outside tests/ is code under test: the build type's flags, no test PCH.
+  foreach(src IN LISTS ARG_SOURCES)
+    if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${PROJECT_SOURCE_DIR}/tests/")
+      set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+      if(HELIX_TEST_OPTIONS)
+        set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -O1)
+      endif()
+    endif()
+  endforeach()
   helix_target_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 endfunction()
