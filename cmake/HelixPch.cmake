@@ -4,11 +4,9 @@
 # fine, a macro of the PCH that a reuser lacks is not, so the PCH targets carry no definitions.
 #
 #   HELIX_PCH_TESTS  every test executable (gtest, nlohmann/json, Eigen and the usual std headers).
-#   HELIX_PCH_LIBS   every helix_<name> library (nlohmann/json, Eigen, std). Off in the release
-#                    preset, so that build compiles each src/ file exactly as written and a missing
-#                    #include still fails CI; the asan preset turns it on.
+# The libraries have none: src/ files are compiled exactly as written (a force-included <iomanip>
+# makes std::quoted an ADL candidate next to helix::io's quoted() in src/io/ply_header.cpp).
 option(HELIX_PCH_TESTS "Test executables share one precompiled header" ON)
-option(HELIX_PCH_LIBS "helix_<name> libraries share one precompiled header" OFF)
 
 set(HELIX_PCH_STD_HEADERS
   <algorithm> <array> <chrono> <cmath> <cstdint> <cstring> <filesystem> <fstream> <functional>
@@ -28,9 +26,3 @@ function(helix_pch_target name)
   target_precompile_headers(${name} PRIVATE ${ARG_HEADERS})
   helix_target_warnings(${name})
 endfunction()
-
-if(HELIX_PCH_LIBS)
-  helix_pch_target(helix_lib_pch
-    HEADERS <nlohmann/json.hpp> <Eigen/Core> ${HELIX_PCH_STD_HEADERS}
-    LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)
-endif()
