@@ -2,16 +2,12 @@
 set(HELIX_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
     "Folder of the real-sensor scans (../shared/data/real)")
 
-# The test files themselves are built at -O0 under the sanitizers and -O1 otherwise: optimising
-# the gtest macros costs twice the compile time and buys nothing, while the code under test (src/
-# libraries, and any non-test source a test compiles in, e.g. bench/noise_truth.cpp) keeps the
-# build type's flags (-O3 in Release, -O1 under ASan). ASan and UBSan check -O0 code at least as
-# thoroughly.
+# Under the sanitizers the test files themselves are built at -O0: clang's -O1 pass over the
+# gtest macros costs twice the compile time, while the code under test (src/ libraries, and any
+# non-test source a test compiles in, e.g. bench/noise_truth.cpp) keeps the build type's -O1.
+# ASan and UBSan check -O0 code at least as thoroughly.
 if(HELIX_SANITIZE)
   set(HELIX_TEST_OPTIONS -O0)
-  set(HELIX_UNDER_TEST_OPTIONS -O1)
-elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
-  set(HELIX_TEST_OPTIONS -O1)
 endif()
 
 # One PCH for every test executable (cmake/HelixPch.cmake): gtest, nlohmann/json and Eigen are
@@ -41,12 +37,8 @@ function(helix_test name)
   foreach(src IN LISTS ARG_SOURCES)
     if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${PROJECT_SOURCE_DIR}/tests/")
       set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-      if(HELIX_UNDER_TEST_OPTIONS)
-        set_source_files_properties(${src} TARGET_DIRECTORY ${name}
-                                    PROPERTIES COMPILE_OPTIONS ${HELIX_UNDER_TEST_OPTIONS})
-      elseif(HELIX_TEST_OPTIONS)
-        # Undo the test files' level: the build type's own flags come first, then this.
-        set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -O3)
+      if(HELIX_TEST_OPTIONS)
+        set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -O1)
       endif()
     endif()
   endforeach()
