@@ -17,7 +17,10 @@ inline std::string shared_data(const std::string& relative) {
 
 /// A file copied into the repository under tests/data/real/.
 inline std::string repo_data(const std::string& relative) {
-  return std::string(HELIX_SOURCE_DIR) + "/tests/data/real/" + relative;
+  // A path, not `std::string(DIR) + "..." + relative`: GCC 12 raises a false -Warray-bounds on
+  // that chain for some lengths of the source folder's path (a clone in /tmp/hx-final), and CI
+  // builds with -Werror.
+  return (std::filesystem::path(HELIX_SOURCE_DIR) / "tests/data/real" / relative).string();
 }
 
 }  // namespace helix::io::testing

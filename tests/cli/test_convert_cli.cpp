@@ -12,7 +12,8 @@ namespace {
 
 using test::helixscan;
 
-const std::string kDemo = std::string(HELIX_SOURCE_DIR) + "/data/demo/wall-and-board.txt";
+const std::string kDemo =
+    (std::filesystem::path(HELIX_SOURCE_DIR) / "data/demo/wall-and-board.txt").string();
 
 TEST(ConvertCli, TextToRecordingAndBackKeepsEverySample) {
   const std::string dir = test::test_dir();

@@ -13,7 +13,8 @@ namespace {
 
 using test::helixscan;
 
-const std::string kDemo = std::string(HELIX_SOURCE_DIR) + "/data/demo/wall-and-board.txt";
+const std::string kDemo =
+    (std::filesystem::path(HELIX_SOURCE_DIR) / "data/demo/wall-and-board.txt").string();
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;

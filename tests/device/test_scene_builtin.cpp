@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "core/rig_profile.hpp"
@@ -59,8 +60,8 @@ TEST_P(EachBuiltin, LoadsAndMatchesItsShippedFile) {
   const Scene s = load_builtin_scene(GetParam());
   EXPECT_EQ(s.name, GetParam());
   EXPECT_FALSE(s.reference_beams.empty());
-  const Scene file =
-      load_scene_file(std::string(HELIX_SOURCE_DIR) + "/scenes/" + GetParam() + ".json");
+  const Scene file = load_scene_file(
+      (std::filesystem::path(HELIX_SOURCE_DIR) / "scenes" / (GetParam() + ".json")).string());
   ASSERT_EQ(file.surfaces.size(), s.surfaces.size());
   for (std::size_t i = 0; i < s.surfaces.size(); ++i)
     EXPECT_EQ(file.surfaces[i].name, s.surfaces[i].name);

@@ -15,7 +15,7 @@
 namespace helix::io::testing {
 
 inline std::string fixture_path(const std::string& name) {
-  return std::string(HELIX_SOURCE_DIR) + "/tests/io/fixtures/" + name;
+  return (std::filesystem::path(HELIX_SOURCE_DIR) / "tests/io/fixtures" / name).string();
 }
 
 /// A fresh directory for one test (removed at the end), unique per process and test.
