@@ -13,6 +13,7 @@ helix_library(io
     thesis_text_writer.cpp
     preprocessed_text.cpp
     point_cloud.cpp
+    cloud_view.cpp
     ply_header.cpp
     ply_reader.cpp
     ply_writer.cpp

@@ -4,6 +4,7 @@
 
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include "core/error.hpp"
 
@@ -20,6 +21,12 @@ class ChunkedOut {
   /// Call after each record: writes the block once it is full.
   void maybe_flush() {
     if (buf_.size() >= kBlockBytes) write_block();
+  }
+  /// Writes what the buffer holds, then `bytes` straight from the caller's memory (a large
+  /// block need not be copied into the buffer first).
+  void write_through(std::string_view bytes) {
+    write_block();
+    out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
   /// Writes what is left; throws Error::device naming the output when the stream failed.
   void finish() {

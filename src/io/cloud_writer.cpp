@@ -37,7 +37,7 @@ std::string_view to_string(CloudFormat format) {
   return "?";
 }
 
-void write_cloud(const std::string& path, CloudFormat format, const PointCloud& cloud,
+void write_cloud(const std::string& path, CloudFormat format, const CloudView& cloud,
                  const CloudWriteOptions& options) {
   switch (format) {
     case CloudFormat::ply:
@@ -53,7 +53,7 @@ void write_cloud(const std::string& path, CloudFormat format, const PointCloud& 
   }
 }
 
-void write_cloud(const std::string& path, const PointCloud& cloud,
+void write_cloud(const std::string& path, const CloudView& cloud,
                  const CloudWriteOptions& options) {
   write_cloud(path, cloud_format_from_path(path), cloud, options);
 }

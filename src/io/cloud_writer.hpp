@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/point_cloud.hpp"
+#include "io/cloud_view.hpp"
 
 namespace helix::io {
 
@@ -20,9 +20,9 @@ CloudFormat cloud_format_from_path(const std::string& path);
 
 std::string_view to_string(CloudFormat format);
 
-void write_cloud(const std::string& path, const PointCloud& cloud,
+void write_cloud(const std::string& path, const CloudView& cloud,
                  const CloudWriteOptions& options = {});
-void write_cloud(const std::string& path, CloudFormat format, const PointCloud& cloud,
+void write_cloud(const std::string& path, CloudFormat format, const CloudView& cloud,
                  const CloudWriteOptions& options = {});
 
 }  // namespace helix::io

@@ -4,12 +4,12 @@
 #include <ostream>
 #include <string>
 
-#include "io/point_cloud.hpp"
+#include "io/cloud_view.hpp"
 
 namespace helix::io {
 
 /// Attributes other than positions are not written (OBJ has no place for them).
-void write_obj(const std::string& path, const PointCloud& cloud);
-void write_obj(std::ostream& out, const PointCloud& cloud, const std::string& name = "obj");
+void write_obj(const std::string& path, const CloudView& cloud);
+void write_obj(std::ostream& out, const CloudView& cloud, const std::string& name = "obj");
 
 }  // namespace helix::io

@@ -7,9 +7,9 @@
 
 namespace helix::io {
 
-void write_pcd(std::ostream& out, const PointCloud& cloud, const PcdWriteOptions& options,
+void write_pcd(std::ostream& out, const CloudView& cloud, const PcdWriteOptions& options,
                const std::string& name) {
-  validate(cloud, name);
+  cloud.validate(name);
   ChunkedOut sink(out, name);
   std::string& buf = sink.buf();
   const std::string n = std::to_string(cloud.size());
@@ -23,31 +23,32 @@ void write_pcd(std::ostream& out, const PointCloud& cloud, const PcdWriteOptions
   buf += "WIDTH " + n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\n";
   buf += options.ascii ? "DATA ascii\n" : "DATA binary\n";
   for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const VertexRecord r = cloud.vertex(i);
     if (options.ascii) {
-      for (const float c : cloud.positions_m[i]) {
+      for (const float c : r.position_m) {
         text::append_shortest(buf, c);
         buf += ' ';
       }
-      text::append_integer(buf, cloud.amplitude[i]);
+      text::append_integer(buf, r.amplitude);
       buf += ' ';
-      text::append_integer(buf, cloud.noisy[i]);
+      text::append_integer(buf, r.noisy);
       buf += ' ';
-      text::append_integer(buf, cloud.segment[i]);
+      text::append_integer(buf, r.segment);
       buf += '\n';
     } else {
       // Packed records in field order, little-endian (what PCL reads on every common host).
-      for (const float c : cloud.positions_m[i]) bin::append_le(buf, c);
-      bin::append_le(buf, cloud.amplitude[i]);
-      bin::append_le(buf, cloud.noisy[i]);
-      bin::append_le(buf, cloud.segment[i]);
+      for (const float c : r.position_m) bin::append_le(buf, c);
+      bin::append_le(buf, r.amplitude);
+      bin::append_le(buf, r.noisy);
+      bin::append_le(buf, r.segment);
     }
     sink.maybe_flush();
   }
   sink.finish();
 }
 
-void write_pcd(const std::string& path, const PointCloud& cloud, const PcdWriteOptions& options) {
-  validate(cloud, path);
+void write_pcd(const std::string& path, const CloudView& cloud, const PcdWriteOptions& options) {
+  cloud.validate(path);
   write_file_atomically(path, [&](std::ostream& out) { write_pcd(out, cloud, options, path); });
 }
 

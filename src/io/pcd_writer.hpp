@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "io/point_cloud.hpp"
+#include "io/cloud_view.hpp"
 
 namespace helix::io {
 
@@ -13,9 +13,9 @@ struct PcdWriteOptions {
 };
 
 /// An unorganized cloud (WIDTH = points, HEIGHT 1); faces, tour and count are not written.
-void write_pcd(const std::string& path, const PointCloud& cloud,
+void write_pcd(const std::string& path, const CloudView& cloud,
                const PcdWriteOptions& options = {});
-void write_pcd(std::ostream& out, const PointCloud& cloud, const PcdWriteOptions& options = {},
+void write_pcd(std::ostream& out, const CloudView& cloud, const PcdWriteOptions& options = {},
                const std::string& name = "pcd");
 
 }  // namespace helix::io

@@ -1,9 +1,10 @@
 #include "io/ply_writer.hpp"
 
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 #include "core/error.hpp"
 #include "io/byte_order.hpp"
@@ -22,31 +23,40 @@ constexpr std::size_t kFaceBytes = 1 + 3 * 4;  // count, three indices
 
 // Fixed-size binary records, encoded in parallel blocks and written in order (the same bytes for
 // any thread count). Encoding, not the write, was the writer's time on 10 M points
-// (bench_process, ns_write); a round of blocks is a few MiB, so memory stays flat.
+// (bench_process, ns_write); as a pipeline, blocks are encoded while earlier ones are written,
+// and at most kTokens blocks (a few MiB) are in flight, so memory stays flat.
 template <class Encode>
 void write_records(ChunkedOut& sink, std::size_t count, std::size_t record_bytes,
                    const Encode& encode) {
-  constexpr std::size_t kBlock = std::size_t{1} << 15, kRound = 8;
-  std::array<std::string, kRound> blocks;
-  for (std::size_t first = 0; first < count; first += kBlock * kRound) {
-    const std::size_t n_blocks = std::min(kRound, (count - first + kBlock - 1) / kBlock);
-    tbb::parallel_for(std::size_t{0}, n_blocks, [&](std::size_t b) {
-      const std::size_t begin = first + b * kBlock, end = std::min(count, begin + kBlock);
-      std::string& out = blocks[b];
-      out.resize((end - begin) * record_bytes);
-      char* p = out.data();
-      for (std::size_t i = begin; i < end; ++i, p += record_bytes) encode(i, p);
-    });
-    for (std::size_t b = 0; b < n_blocks; ++b) {
-      sink.buf() += blocks[b];
-      sink.maybe_flush();
+  constexpr std::size_t kBlock = std::size_t{1} << 15, kTokens = 8;
+  using Range = std::pair<std::size_t, std::size_t>;
+  std::size_t next = 0;
+  auto next_block = [&](tbb::flow_control& control) {
+    if (next >= count) {
+      control.stop();
+      return Range{};
     }
-  }
+    const Range r{next, std::min(count, next + kBlock)};
+    next = r.second;
+    return r;
+  };
+  auto encode_block = [&](const Range& r) {
+    std::string out((r.second - r.first) * record_bytes, '\0');
+    char* p = out.data();
+    for (std::size_t i = r.first; i < r.second; ++i, p += record_bytes) encode(i, p);
+    return out;
+  };
+  auto write_block = [&](const std::string& block) { sink.write_through(block); };
+  tbb::parallel_pipeline(
+      kTokens,
+      tbb::make_filter<void, Range>(tbb::filter_mode::serial_in_order, next_block) &
+          tbb::make_filter<Range, std::string>(tbb::filter_mode::parallel, encode_block) &
+          tbb::make_filter<std::string, void>(tbb::filter_mode::serial_in_order, write_block));
 }
 
 }  // namespace
 
-std::string ply_header(const PointCloud& cloud, const PlyWriteOptions& options) {
+std::string ply_header(const CloudView& cloud, const PlyWriteOptions& options) {
   // The classic type names (float, uchar, int) of the original PLY description: every reader
   // knows them (CloudCompare, MeshLab, Open3D, PCL), some old ones not float32/uint8/int32.
   std::string h = "ply\n";
@@ -56,47 +66,48 @@ std::string ply_header(const PointCloud& cloud, const PlyWriteOptions& options) 
   h += "property float x\nproperty float y\nproperty float z\n";
   h += "property uchar amplitude\nproperty uchar noisy\n";
   h += "property int segment\nproperty int tour\nproperty int count\n";
-  if (!cloud.faces.empty()) {
-    h += "element face " + std::to_string(cloud.faces.size()) + "\n";
+  if (!cloud.faces().empty()) {
+    h += "element face " + std::to_string(cloud.faces().size()) + "\n";
     h += "property list uchar int vertex_indices\n";
   }
   // Sharp edges and corners (docs/formats.md): the PLY description's own `edge` element, and a
   // `corner` element of vertex indices; viewers that do not know them skip them.
-  if (!cloud.edges.empty()) {
-    h += "element edge " + std::to_string(cloud.edges.size()) + "\n";
+  if (!cloud.edges().empty()) {
+    h += "element edge " + std::to_string(cloud.edges().size()) + "\n";
     h += "property int vertex1\nproperty int vertex2\n";
   }
-  if (!cloud.corners.empty()) {
-    h += "element corner " + std::to_string(cloud.corners.size()) + "\n";
+  if (!cloud.corners().empty()) {
+    h += "element corner " + std::to_string(cloud.corners().size()) + "\n";
     h += "property int vertex_index\n";
   }
   h += "end_header\n";
   return h;
 }
 
-void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options,
+void write_ply(std::ostream& out, const CloudView& cloud, const PlyWriteOptions& options,
                const std::string& name) {
-  validate(cloud, name);
+  cloud.validate(name);
   ChunkedOut sink(out, name);
   std::string& buf = sink.buf();
   buf += ply_header(cloud, options);
   const std::size_t n = cloud.size();
   if (options.ascii) {
     for (std::size_t i = 0; i < n; ++i) {
-      for (int c = 0; c < 3; ++c) {
-        text::append_shortest(buf, cloud.positions_m[i][static_cast<std::size_t>(c)]);
+      const VertexRecord r = cloud.vertex(i);
+      for (const float c : r.position_m) {
+        text::append_shortest(buf, c);
         buf += ' ';
       }
-      for (const std::int64_t v : {std::int64_t{cloud.amplitude[i]}, std::int64_t{cloud.noisy[i]},
-                                   std::int64_t{cloud.segment[i]}, std::int64_t{cloud.tour[i]}}) {
+      for (const std::int64_t v : {std::int64_t{r.amplitude}, std::int64_t{r.noisy},
+                                   std::int64_t{r.segment}, std::int64_t{r.tour}}) {
         text::append_integer(buf, v);
         buf += ' ';
       }
-      text::append_integer(buf, cloud.count[i]);
+      text::append_integer(buf, r.count);
       buf += '\n';
       sink.maybe_flush();
     }
-    for (const auto& f : cloud.faces) {
+    for (const auto& f : cloud.faces()) {
       buf += '3';
       for (const std::uint32_t v : f) {
         buf += ' ';
@@ -105,36 +116,38 @@ void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions
       buf += '\n';
       sink.maybe_flush();
     }
-    for (const auto& e : cloud.edges) {
+    for (const auto& e : cloud.edges()) {
       text::append_integer(buf, e[0]);
       buf += ' ';
       text::append_integer(buf, e[1]);
       buf += '\n';
       sink.maybe_flush();
     }
-    for (const std::uint32_t v : cloud.corners) {
+    for (const std::uint32_t v : cloud.corners()) {
       text::append_integer(buf, v);
       buf += '\n';
       sink.maybe_flush();
     }
   } else {
     write_records(sink, n, kVertexBytes, [&](std::size_t i, char* p) {
-      for (const float c : cloud.positions_m[i]) p = bin::put_le(p, c);
-      p = bin::put_le(p, cloud.amplitude[i]);
-      p = bin::put_le(p, cloud.noisy[i]);
-      p = bin::put_le(p, cloud.segment[i]);
-      p = bin::put_le(p, cloud.tour[i]);
-      bin::put_le(p, cloud.count[i]);
+      const VertexRecord r = cloud.vertex(i);
+      for (const float c : r.position_m) p = bin::put_le(p, c);
+      p = bin::put_le(p, r.amplitude);
+      p = bin::put_le(p, r.noisy);
+      p = bin::put_le(p, r.segment);
+      p = bin::put_le(p, r.tour);
+      bin::put_le(p, r.count);
     });
-    write_records(sink, cloud.faces.size(), kFaceBytes, [&](std::size_t i, char* p) {
+    const auto faces = cloud.faces();
+    write_records(sink, faces.size(), kFaceBytes, [&](std::size_t i, char* p) {
       p = bin::put_le(p, std::uint8_t{3});
-      for (const std::uint32_t v : cloud.faces[i]) p = bin::put_le(p, static_cast<std::int32_t>(v));
+      for (const std::uint32_t v : faces[i]) p = bin::put_le(p, static_cast<std::int32_t>(v));
     });
-    for (const auto& e : cloud.edges) {
+    for (const auto& e : cloud.edges()) {
       for (const std::uint32_t v : e) bin::append_le(buf, static_cast<std::int32_t>(v));
       sink.maybe_flush();
     }
-    for (const std::uint32_t v : cloud.corners) {
+    for (const std::uint32_t v : cloud.corners()) {
       bin::append_le(buf, static_cast<std::int32_t>(v));
       sink.maybe_flush();
     }
@@ -142,8 +155,8 @@ void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions
   sink.finish();
 }
 
-void write_ply(const std::string& path, const PointCloud& cloud, const PlyWriteOptions& options) {
-  validate(cloud, path);
+void write_ply(const std::string& path, const CloudView& cloud, const PlyWriteOptions& options) {
+  cloud.validate(path);
   write_file_atomically(path, [&](std::ostream& out) { write_ply(out, cloud, options, path); });
 }
 

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "io/point_cloud.hpp"
+#include "io/cloud_view.hpp"
 
 namespace helix::io {
 
@@ -16,12 +16,12 @@ struct PlyWriteOptions {
 
 /// The header exactly as written (ends with "end_header\n"); the face, edge (sharp edges) and
 /// corner elements are present only when the cloud has them.
-std::string ply_header(const PointCloud& cloud, const PlyWriteOptions& options = {});
+std::string ply_header(const CloudView& cloud, const PlyWriteOptions& options = {});
 
-/// Throws Error::usage for an inconsistent cloud (see validate), Error::device when writing fails.
-void write_ply(const std::string& path, const PointCloud& cloud,
+/// Throws Error::usage for an inconsistent cloud (see CloudView::validate), Error::device when writing fails.
+void write_ply(const std::string& path, const CloudView& cloud,
                const PlyWriteOptions& options = {});
-void write_ply(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options = {},
+void write_ply(std::ostream& out, const CloudView& cloud, const PlyWriteOptions& options = {},
                const std::string& name = "ply");
 
 }  // namespace helix::io

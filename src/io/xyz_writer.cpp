@@ -8,26 +8,27 @@ namespace helix::io {
 
 namespace {
 
-void write_rows(std::ostream& out, const PointCloud& cloud, const std::string& name, char sep,
+void write_rows(std::ostream& out, const CloudView& cloud, const std::string& name, char sep,
                 const char* header) {
-  validate(cloud, name);
+  cloud.validate(name);
   ChunkedOut sink(out, name);
   std::string& buf = sink.buf();
   buf += header;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    for (const float c : cloud.positions_m[i]) {
+    const VertexRecord r = cloud.vertex(i);
+    for (const float c : r.position_m) {
       text::append_shortest(buf, c);
       buf += sep;
     }
-    text::append_integer(buf, cloud.amplitude[i]);
+    text::append_integer(buf, r.amplitude);
     buf += sep;
-    text::append_integer(buf, cloud.noisy[i]);
+    text::append_integer(buf, r.noisy);
     buf += sep;
-    text::append_integer(buf, cloud.segment[i]);
+    text::append_integer(buf, r.segment);
     buf += sep;
-    text::append_integer(buf, cloud.tour[i]);
+    text::append_integer(buf, r.tour);
     buf += sep;
-    text::append_integer(buf, cloud.count[i]);
+    text::append_integer(buf, r.count);
     buf += '\n';
     sink.maybe_flush();
   }
@@ -36,21 +37,21 @@ void write_rows(std::ostream& out, const PointCloud& cloud, const std::string& n
 
 }  // namespace
 
-void write_xyz(std::ostream& out, const PointCloud& cloud, const std::string& name) {
+void write_xyz(std::ostream& out, const CloudView& cloud, const std::string& name) {
   write_rows(out, cloud, name, ' ', "");
 }
 
-void write_csv(std::ostream& out, const PointCloud& cloud, const std::string& name) {
+void write_csv(std::ostream& out, const CloudView& cloud, const std::string& name) {
   write_rows(out, cloud, name, ',', "x_m,y_m,z_m,amplitude,noisy,segment,tour,count\n");
 }
 
-void write_xyz(const std::string& path, const PointCloud& cloud) {
-  validate(cloud, path);
+void write_xyz(const std::string& path, const CloudView& cloud) {
+  cloud.validate(path);
   write_file_atomically(path, [&](std::ostream& out) { write_xyz(out, cloud, path); });
 }
 
-void write_csv(const std::string& path, const PointCloud& cloud) {
-  validate(cloud, path);
+void write_csv(const std::string& path, const CloudView& cloud) {
+  cloud.validate(path);
   write_file_atomically(path, [&](std::ostream& out) { write_csv(out, cloud, path); });
 }
 

@@ -2,7 +2,7 @@
 
 #include "io/cloud_writer.hpp"
 #include "io/ply_writer.hpp"
-#include "io/point_cloud.hpp"
+#include "io/cloud_view.hpp"
 
 namespace helix::process {
 
@@ -16,13 +16,13 @@ std::vector<WrittenFile> write_geometry_files(
     return written.back().path;
   };
   const Grid& grid = scan.grid();
-  io::write_cloud(file("points", "points." + points_format), io::cloud_from_grid(grid), {ascii});
+  io::write_cloud(file("points", "points." + points_format), io::CloudView(grid), {ascii});
   if (scan.result.mesh)
-    io::write_ply(file("mesh", "mesh.ply"), io::cloud_from_grid(grid, &*scan.result.mesh), {ascii});
+    io::write_ply(file("mesh", "mesh.ply"), io::CloudView(grid, &*scan.result.mesh), {ascii});
   // Its vertices are the projected points; their cells give the attributes of the originals.
   if (scan.result.mesh_linefit)
     io::write_ply(file("mesh_linefit", "mesh-linefit.ply"),
-                  io::cloud_from_grid(grid, &*scan.result.mesh_linefit), {ascii});
+                  io::CloudView(grid, &*scan.result.mesh_linefit), {ascii});
   return written;
 }
 

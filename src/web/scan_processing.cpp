@@ -9,7 +9,7 @@
 #include "io/cloud_writer.hpp"
 #include "io/file_util.hpp"
 #include "io/obj_writer.hpp"
-#include "io/point_cloud.hpp"
+#include "io/cloud_view.hpp"
 #include "io/preprocessed_text.hpp"
 #include "io/raw_scan.hpp"
 #include "io/thesis_text.hpp"
@@ -238,14 +238,14 @@ bool ScanProcessing::ensure_export(const std::string& id, const std::string& nam
   const Grid& grid = k->scan.grid();
   const std::string path = out.string();
   if (name == "points-ascii.ply") {
-    io::write_cloud(path, io::CloudFormat::ply, io::cloud_from_grid(grid), {/*ascii=*/true});
+    io::write_cloud(path, io::CloudFormat::ply, io::CloudView(grid), {/*ascii=*/true});
   } else if (name == "preprocessed.txt") {
     io::write_preprocessed_text(path, grid);
   } else if (name == "mesh.obj") {
     if (!k->scan.result.mesh) return false;
-    io::write_obj(path, io::cloud_from_grid(grid, &*k->scan.result.mesh));
+    io::write_obj(path, io::CloudView(grid, &*k->scan.result.mesh));
   } else {
-    io::write_cloud(path, io::cloud_from_grid(grid));  // by extension: obj, pcd, xyz, csv
+    io::write_cloud(path, io::CloudView(grid));  // by extension: obj, pcd, xyz, csv
   }
   return true;
 }

@@ -1,7 +1,16 @@
-// cloud_from_grid: which cells become vertices, and where each attribute comes from.
+// cloud_from_grid: which cells become vertices, and where each attribute comes from; the writers
+// give the same bytes from a view of the grid as from its copy.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <sstream>
+
+#include "io/cloud_view.hpp"
+#include "io/obj_writer.hpp"
+#include "io/pcd_writer.hpp"
+#include "io/ply_writer.hpp"
 #include "io/point_cloud.hpp"
+#include "io/xyz_writer.hpp"
 #include "io_test_util.hpp"
 
 namespace helix::io {
@@ -111,6 +120,69 @@ TEST(CloudFromGrid, Errors) {
   c.segment.pop_back();
   expect_error([&] { validate(c, "here"); }, ErrorKind::usage,
                {"here", "segment", "5 values for 6"});
+}
+
+// Every writer, from CloudView(grid[, mesh]) and from cloud_from_grid's copy: the same bytes.
+// The large grid spans several rounds of the PLY writer's parallel blocks.
+TEST(CloudView, WritersGiveTheSameBytesFromTheGridAsFromItsCopy) {
+  using Writer = std::function<void(std::ostream&, const CloudView&)>;
+  const std::vector<std::pair<const char*, Writer>> writers = {
+      {"ply", [](std::ostream& o, const CloudView& c) { write_ply(o, c); }},
+      {"ply ascii", [](std::ostream& o, const CloudView& c) { write_ply(o, c, {true}); }},
+      {"obj", [](std::ostream& o, const CloudView& c) { write_obj(o, c); }},
+      {"pcd", [](std::ostream& o, const CloudView& c) { write_pcd(o, c); }},
+      {"pcd ascii", [](std::ostream& o, const CloudView& c) { write_pcd(o, c, {true}); }},
+      {"xyz", [](std::ostream& o, const CloudView& c) { write_xyz(o, c); }},
+      {"csv", [](std::ostream& o, const CloudView& c) { write_csv(o, c); }},
+  };
+  Grid small = grid_2x4();
+  small.add<std::uint8_t>(channel::kNoisy, 0)[3] = 1;
+  small.add<std::int32_t>(channel::kSegment, -1)[4] = 7;
+  Mesh m;
+  m.vertices_m = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}};
+  m.vertex_cell = {0, 7, 4, Mesh::kNoCell};
+  m.triangles = {{0, 1, 2}, {1, 3, 2}};
+  m.sharp_edges = {{1, 2}};
+  m.corners = {3};
+
+  Grid large(300, 400, true);  // 120 000 cells (four PLY blocks), 1 in 7 invalid
+  auto x = large.add<double>(channel::kXM), y = large.add<double>(channel::kYM),
+       z = large.add<double>(channel::kZM);
+  auto amp = large.add<float>(channel::kAmplitude);
+  auto valid = large.add<std::uint8_t>(channel::kValid);
+  auto seg = large.add<std::int32_t>(channel::kSegment);
+  for (std::size_t k = 0; k < large.size(); ++k) {
+    x[k] = 0.001 * static_cast<double>(k);
+    y[k] = 1.0 / (1.0 + static_cast<double>(k % 977));
+    z[k] = -0.5 * static_cast<double>(k % 13);
+    amp[k] = static_cast<float>(k % 300);
+    valid[k] = k % 7 != 3;
+    seg[k] = static_cast<std::int32_t>(k % 5) - 1;
+  }
+  Mesh big;
+  for (std::uint32_t k = 0; k + 601 < large.size(); k += 2) {
+    big.vertices_m.push_back({static_cast<float>(x[k]), 0.0f, 1.0f});
+    big.vertex_cell.push_back(k % 11 == 0 ? Mesh::kNoCell : k);
+  }
+  for (std::uint32_t v = 0; v + 2 < big.vertices_m.size(); ++v)
+    big.triangles.push_back({v, v + 1, v + 2});
+
+  const std::vector<std::pair<const Grid*, const Mesh*>> cases = {
+      {&small, nullptr}, {&small, &m}, {&large, nullptr}, {&large, &big}};
+  for (const auto& [grid, mesh] : cases) {
+    const PointCloud copy = cloud_from_grid(*grid, mesh);
+    const CloudView view(*grid, mesh);
+    ASSERT_EQ(view.size(), copy.size());
+    for (const auto& [name, write] : writers) {
+      SCOPED_TRACE(std::string(name) + (mesh ? " with a mesh" : "") + ", " +
+                   std::to_string(grid->size()) + " cells");
+      std::ostringstream from_view, from_copy;
+      write(from_view, view);
+      write(from_copy, copy);
+      EXPECT_EQ(from_view.str(), from_copy.str());
+      EXPECT_GT(from_view.str().size(), 50u);
+    }
+  }
 }
 
 }  // namespace
