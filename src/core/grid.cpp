@@ -36,16 +36,4 @@ const char* Grid::channel_type(std::string_view name) const {
   return kTypes[c->data.index()];
 }
 
-std::size_t Grid::right(std::size_t k, std::size_t step) const {
-  if (helix_) return k + step < size() ? k + step : npos;
-  const std::size_t col = k % cols_;
-  return col + step < cols_ ? k + step : npos;
-}
-
-std::size_t Grid::left(std::size_t k, std::size_t step) const {
-  if (helix_) return k >= step ? k - step : npos;
-  const std::size_t col = k % cols_;
-  return col >= step ? k - step : npos;
-}
-
 }  // namespace helix

@@ -78,9 +78,18 @@ class Grid {
   // Neighbours of cell k, or npos where there is none. On a helix the horizontal neighbours run
   // across the tour seam (k±1); otherwise they stay within the row.
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
-  std::size_t right(std::size_t k, std::size_t step = 1) const;
-  std::size_t left(std::size_t k, std::size_t step = 1) const;
-  std::size_t down(std::size_t k) const { return k + cols_ < size() ? k + cols_ : npos; }  ///< next row
+  // Inline: every stage asks for neighbours cell by cell.
+  std::size_t right(std::size_t k, std::size_t step = 1) const {
+    if (helix_) return k + step < size() ? k + step : npos;
+    return k % cols_ + step < cols_ ? k + step : npos;
+  }
+  std::size_t left(std::size_t k, std::size_t step = 1) const {
+    if (helix_) return k >= step ? k - step : npos;
+    return k % cols_ >= step ? k - step : npos;
+  }
+  std::size_t down(std::size_t k) const {
+    return k + cols_ < size() ? k + cols_ : npos;
+  }                                                                              ///< next row
   std::size_t up(std::size_t k) const { return k >= cols_ ? k - cols_ : npos; }  ///< previous row
 
  private:

@@ -1,5 +1,8 @@
 #include "process/breakpoints.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <numbers>
 
@@ -49,21 +52,6 @@ BreakpointTest::BreakpointTest(const SegmentOptions& o, double delta_alpha_rad, 
   }
 }
 
-double BreakpointTest::threshold(double r_i, double r_j) const {
-  switch (kind_) {
-    case Kind::constant:
-      return c0_;
-    case Kind::dietmayer:
-    case Kind::santos:
-      return c0_ + slope_ * std::min(r_i, r_j);
-    case Kind::abd:
-      return c0_ + slope_ * r_i;
-    case Kind::lee:
-      return ratio_;
-  }
-  return c0_;
-}
-
 std::vector<double> neighbour_angles_rad(const Grid& grid, const std::vector<std::uint8_t>& usable,
                                          bool vertical) {
   const std::size_t rows = grid.rows(), cols = grid.cols();
@@ -75,24 +63,28 @@ std::vector<double> neighbour_angles_rad(const Grid& grid, const std::vector<std
   const auto r = grid.get<double>(channel::kRangeM);
   const auto x = grid.get<double>(channel::kXM), y = grid.get<double>(channel::kYM),
              z = grid.get<double>(channel::kZM);
-  std::vector<double> sample;
-  sample.reserve(cols);
-  for (std::size_t row = 0; row < rows; ++row) {
-    sample.clear();
-    for (std::size_t col = 0; col < cols; ++col) {
-      const std::size_t a = grid.index(row, col);
-      const std::size_t b = vertical ? grid.down(a) : (col + 1 < cols ? a + 1 : Grid::npos);
-      if (b == Grid::npos || !usable[a] || !usable[b]) continue;
-      const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-      const double dr = r[a] - r[b];
-      const double s2 = (dx * dx + dy * dy + dz * dz - dr * dr) / (4.0 * r[a] * r[b]);
-      sample.push_back(2.0 * std::asin(std::sqrt(std::clamp(s2, 0.0, 1.0))));
+  // Rows are independent: parallel over blocks of rows, each with its own buffer.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows), [&](const auto& range) {
+    std::vector<double> sample;
+    sample.reserve(cols);
+    for (std::size_t row = range.begin(); row < range.end(); ++row) {
+      sample.clear();
+      for (std::size_t col = 0; col < cols; ++col) {
+        const std::size_t a = grid.index(row, col);
+        const std::size_t b = vertical ? grid.down(a) : (col + 1 < cols ? a + 1 : Grid::npos);
+        if (b == Grid::npos || !usable[a] || !usable[b]) continue;
+        const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
+        const double dr = r[a] - r[b];
+        sample.push_back((dx * dx + dy * dy + dz * dz - dr * dr) / (4.0 * r[a] * r[b]));
+      }
+      if (sample.empty()) continue;
+      // The median of sin²(Δα/2), then its angle: Δα is monotone in it, so this is the median
+      // angle, with one asin a row instead of one a pair (a tenth of segmentation's time).
+      auto mid = sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2);
+      std::nth_element(sample.begin(), mid, sample.end());
+      angles[row] = 2.0 * std::asin(std::sqrt(std::clamp(*mid, 0.0, 1.0)));
     }
-    if (sample.empty()) continue;
-    auto mid = sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2);
-    std::nth_element(sample.begin(), mid, sample.end());
-    angles[row] = *mid;
-  }
+  });
   // The last row has no row below: it keeps its predecessor's angle.
   if (vertical && rows >= 2) angles[rows - 1] = angles[rows - 2];
   return angles;

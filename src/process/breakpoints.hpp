@@ -30,8 +30,22 @@ class BreakpointTest {
   /// of 5 cm could never join them. Along the rows the constant is used as it is.
   BreakpointTest(const SegmentOptions& options, double delta_alpha_rad, bool between_rows = false);
 
-  /// D_thd for the pair (r_i first in scan order); for `lee`, the ratio threshold.
-  double threshold(double r_i, double r_j) const;
+  /// D_thd for the pair (r_i first in scan order); for `lee`, the ratio threshold. Inline: it is
+  /// asked twice per cell of every scan.
+  double threshold(double r_i, double r_j) const {
+    switch (kind_) {
+      case Kind::constant:
+        return c0_;
+      case Kind::dietmayer:
+      case Kind::santos:
+        return c0_ + slope_ * std::min(r_i, r_j);
+      case Kind::abd:
+        return c0_ + slope_ * r_i;
+      case Kind::lee:
+        return ratio_;
+    }
+    return c0_;
+  }
   /// True when the points lie in different segments: D(r_i, r_j) > D_thd (lee: the ratio).
   bool split(double r_i, double r_j, double distance_m) const {
     if (kind_ == Kind::lee) return std::abs(r_i - r_j) > ratio_ * (r_i + r_j);  // Eq. 3.4

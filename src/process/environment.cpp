@@ -5,10 +5,13 @@
 // bottom few centimetres to the floor and becomes its own component.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
+#include "process/fixed_blocks.hpp"
 #include "process/plane_fit.hpp"
 #include "process/segment_cells.hpp"
 #include "process/union_find.hpp"
@@ -36,6 +39,7 @@ int hypotheses_needed(std::size_t inliers, std::size_t sample) {
 }
 constexpr std::size_t kScoreSample = 4000;
 constexpr std::size_t kExtentSample = 20000;  // quantiles of the extent from at most this many
+constexpr std::size_t kBlock = std::size_t{1} << 14;  // candidates per parallel block
 
 struct Plane {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -157,79 +161,155 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
         if (best.distance(q) < tol) acc.add(q);
       if (acc.count() >= 3) best = from_fit(acc.fit());
     }
+    // The passes over every candidate run in fixed blocks (the same sums for any thread count,
+    // merged in block order); only the RANSAC draws and the boundary unions stay serial.
+    const FixedBlocks blocks{candidates.size(), kBlock};
+    auto cell_range = [&](std::size_t b) {
+      return std::pair{candidates[blocks.begin(b)], candidates[blocks.end(b) - 1]};
+    };
     {
-      PlaneAccumulator acc;
-      for (const std::uint32_t k : candidates)
-        if (best.distance(c.point(k)) < tol) acc.add(c.point(k));
-      if (acc.count() >= 3) best = from_fit(acc.fit());
+      std::vector<PlaneAccumulator> acc(blocks.count());
+      for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const Eigen::Vector3d q = c.point(candidates[i]);
+          if (best.distance(q) < tol) acc[b].add(q);
+        }
+      });
+      for (std::size_t b = 1; b < acc.size(); ++b) acc[0].merge(acc[b]);
+      if (!acc.empty() && acc[0].count() >= 3) best = from_fit(acc[0].fit());
     }
-    for (const std::uint32_t k : candidates) inlier[k] = best.distance(c.point(k)) < tol;
-    // Connected parts of the inliers over the grid's links.
-    for (const std::uint32_t k : candidates)
-      if (inlier[k]) uf.reset(k);
-    for (const std::uint32_t k : candidates) {
-      if (!inlier[k]) continue;
-      const std::size_t rk = g.right(k), dk = g.down(k);
-      if ((c.links[k] & kLinkRight) && rk != Grid::npos && inlier[rk])
-        uf.unite(k, static_cast<std::uint32_t>(rk));
-      if ((c.links[k] & kLinkDown) && dk != Grid::npos && inlier[dk])
-        uf.unite(k, static_cast<std::uint32_t>(dk));
-    }
+    // Inliers, each its own set again; then the connected parts of the inliers over the grid's
+    // links. A block's cells are a range of the grid, so links inside it touch only its own
+    // sets (united in parallel); the few links leaving a block are united afterwards, in order.
+    std::vector<std::vector<std::array<std::uint32_t, 2>>> leaving(blocks.count());
+    for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t k = candidates[i];
+        inlier[k] = best.distance(c.point(k)) < tol;
+        if (inlier[k]) uf.reset(k);
+      }
+    });
+    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      const auto [lo, hi] = cell_range(b);
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t k = candidates[i];
+        if (!inlier[k]) continue;
+        for (const std::size_t j : {(c.links[k] & kLinkRight) ? g.right(k) : Grid::npos,
+                                    (c.links[k] & kLinkDown) ? g.down(k) : Grid::npos}) {
+          if (j == Grid::npos || !inlier[j]) continue;
+          const auto kj = static_cast<std::uint32_t>(j);
+          if (kj >= lo && kj <= hi)
+            uf.unite(k, kj);
+          else
+            leaving[b].push_back({k, kj});
+        }
+      }
+    });
+    for (const auto& links : leaving)
+      for (const auto& [k, j] : links) uf.unite(k, j);
+    // The largest part (the first in grid order of the largest size), and the roots of the parts
+    // that may count besides it: others of min_piece cells or more.
+    struct Roots {
+      std::uint32_t largest = 0, largest_size = 0;
+      std::vector<std::uint32_t> others;
+    };
+    std::vector<Roots> block_roots(blocks.count());
+    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      Roots& r = block_roots[b];
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t k = candidates[i];
+        if (!inlier[k] || uf.root(k) != k) continue;
+        const std::uint32_t size = uf.size_of_root(k);
+        if (size > r.largest_size) {
+          r.largest = k;
+          r.largest_size = size;
+        }
+        if (size >= min_piece) r.others.push_back(k);
+      }
+    });
     std::uint32_t largest = 0, largest_size = 0;
-    for (const std::uint32_t k : candidates)
-      if (inlier[k] && uf.find(k) == k && uf.size_of_root(k) > largest_size) {
-        largest = k;
-        largest_size = uf.size_of_root(k);
+    for (const Roots& r : block_roots)
+      if (r.largest_size > largest_size) {
+        largest = r.largest;
+        largest_size = r.largest_size;
       }
     // The parts that count: the largest, and others big enough and not a thin strip (σ across
     // ≥ the tolerance) — a strip is where the plane merely crosses another surface.
     // Only parts that may count are summed: the largest is kept anyway, and one smaller than
     // min_piece never is (the largest part is most of the inliers: summing it was half the
     // stage's time).
-    std::vector<PlaneAccumulator> parts;
-    for (const std::uint32_t k : candidates) {
-      if (!inlier[k]) continue;
-      const std::uint32_t root = uf.find(k);
-      if (root == largest || uf.size_of_root(root) < min_piece) continue;
-      if (part_of[root] < 0) {
-        part_of[root] = static_cast<std::int32_t>(parts.size());
-        parts.emplace_back();
-      }
-      parts[static_cast<std::size_t>(part_of[root])].add(c.point(k));
+    std::vector<std::uint32_t> part_roots;
+    for (const Roots& r : block_roots)
+      for (const std::uint32_t root : r.others)
+        if (root != largest) {
+          part_of[root] = static_cast<std::int32_t>(part_roots.size());
+          part_roots.push_back(root);
+        }
+    std::vector<PlaneAccumulator> parts(part_roots.size());
+    {
+      std::vector<SumsById<PlaneAccumulator>> met(blocks.count());
+      for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const std::uint32_t k = candidates[i];
+          if (!inlier[k]) continue;
+          const std::int32_t part = part_of[uf.root(k)];
+          if (part >= 0) met[b].at(part).add(c.point(k));
+        }
+      });
+      for (const auto& block : met)
+        for (const auto& [part, acc] : block.sums())
+          parts[static_cast<std::size_t>(part)].merge(acc);
     }
     std::vector<std::uint8_t> part_kept(parts.size());
     for (std::size_t i = 0; i < parts.size(); ++i)
       part_kept[i] = parts[i].in_plane_sigma_m()[1] >= tol;
     auto kept = [&](std::uint32_t k) {
-      const std::uint32_t root = uf.find(k);
+      const std::uint32_t root = uf.root(k);
       return root == largest ||
              (part_of[root] >= 0 && part_kept[static_cast<std::size_t>(part_of[root])]);
     };
-    std::vector<std::uint32_t> kept_cells;
-    for (const std::uint32_t k : candidates)
-      if (inlier[k] && kept(k)) kept_cells.push_back(k);
-    std::vector<Eigen::Vector3d> kept_points;
-    const std::size_t stride = kept_cells.size() / kExtentSample + 1;
-    for (std::size_t i = 0; i < kept_cells.size(); i += stride)
-      kept_points.push_back(c.point(kept_cells[i]));
+    // Every stride-th kept cell in grid order (at most kExtentSample): counted per block first,
+    // so each block knows which of its kept cells are taken.
+    std::vector<std::size_t> kept_before(blocks.count() + 1, 0);
+    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      std::size_t count = 0;
+      for (std::size_t i = begin; i < end; ++i)
+        count += inlier[candidates[i]] && kept(candidates[i]);
+      kept_before[b + 1] = count;
+    });
+    for (std::size_t b = 0; b < blocks.count(); ++b) kept_before[b + 1] += kept_before[b];
+    const std::size_t kept_count = kept_before.back();
+    const std::size_t stride = kept_count / kExtentSample + 1;
+    std::vector<Eigen::Vector3d> kept_points((kept_count + stride - 1) / stride);
+    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      std::size_t j = kept_before[b];
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t k = candidates[i];
+        if (!inlier[k] || !kept(k)) continue;
+        if (j % stride == 0) kept_points[j / stride] = c.point(k);
+        ++j;
+      }
+    });
     // Its extent over every kept part: an object before a wall cuts the wall in two.
     const Eigen::Vector2d extent = robust_extent_m(kept_points);
     const bool environment = largest_size >= min_piece && extent[0] >= o.env_min_extent_m;
     const auto id = static_cast<std::int32_t>(planes.size());
-    for (const std::uint32_t k : candidates) {
-      if (!inlier[k]) continue;
-      // An environment plane claims all its points: the strips only mislead the size test, and a
-      // short arc of floor between two objects is floor too. An object's plane is left alone.
-      if (environment)
-        env[k] = id;
-      else if (kept(k))
-        tried[k] = 1;  // look elsewhere next time
-    }
-    for (const std::uint32_t k : candidates) {
-      if (!inlier[k]) continue;
-      part_of[uf.find(k)] = -1;
-      inlier[k] = 0;
-    }
+    for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t k = candidates[i];
+        if (!inlier[k]) continue;
+        // An environment plane claims all its points: the strips only mislead the size test, and
+        // a short arc of floor between two objects is floor too. An object's plane is left alone.
+        if (environment)
+          env[k] = id;
+        else if (kept(k))
+          tried[k] = 1;  // look elsewhere next time
+      }
+    });
+    for (const std::uint32_t root : part_roots) part_of[root] = -1;
+    for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) inlier[candidates[i]] = 0;
+    });
     if (!environment) continue;
     planes.push_back({best.n, best.d, extent});
   }

@@ -1,10 +1,17 @@
 #include "process/segment.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "process/breakpoints.hpp"
+#include "process/fixed_blocks.hpp"
 #include "process/segment_cells.hpp"
 #include "process/union_find.hpp"
 
@@ -16,7 +23,8 @@ using detail::kLinkRight;
 
 namespace {
 
-constexpr double kSqrt12 = 3.4641016151377544;  // extent of a uniform spread = √12 σ
+constexpr double kSqrt12 = 3.4641016151377544;        // extent of a uniform spread = √12 σ
+constexpr std::size_t kBlock = std::size_t{1} << 15;  // cells per parallel block
 
 // Links between neighbours that no breakpoint separates (3.2.2), along the rows (the helix's
 // tours run on across the seam) and between rows (k + cols), each with its own Δα.
@@ -36,23 +44,35 @@ std::size_t link_neighbours(Cells& c, const SegmentOptions& o) {
     const double dx = c.x[a] - c.x[b], dy = c.y[a] - c.y[b], dz = c.z[a] - c.z[b];
     return std::sqrt(dx * dx + dy * dy + dz * dz);  // Eq. 3.1 for beams from one origin
   };
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    if (!c.usable[k]) continue;
-    const std::size_t row = k / g.cols();
-    const std::size_t rk = g.right(k), dk = g.down(k);
-    if (rk != Grid::npos && c.usable[rk] && !h_test[row].split(c.r[k], c.r[rk], distance(k, rk)))
-      c.links[k] |= kLinkRight;
-    if (dk != Grid::npos && c.usable[dk] && !v_test[row].split(c.r[k], c.r[dk], distance(k, dk)))
-      c.links[k] |= kLinkDown;
-  }
-  // Segments: runs along the rows, counted at their first point.
-  std::size_t segments = 0;
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    if (!c.usable[k]) continue;
-    const std::size_t lk = g.left(k);
-    segments += lk == Grid::npos || !(c.links[lk] & kLinkRight);
-  }
-  return segments;
+  // Each cell sets only its own links: parallel over blocks of rows.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, g.rows()), [&](const auto& rows) {
+    for (std::size_t row = rows.begin(); row < rows.end(); ++row) {
+      const BreakpointTest& h_row = h_test[row];
+      const BreakpointTest& v_row = v_test[row];
+      for (std::size_t k = row * g.cols(), end = k + g.cols(); k < end; ++k) {
+        if (!c.usable[k]) continue;
+        const std::size_t rk = g.right(k), dk = g.down(k);
+        if (rk != Grid::npos && c.usable[rk] && !h_row.split(c.r[k], c.r[rk], distance(k, rk)))
+          c.links[k] |= kLinkRight;
+        if (dk != Grid::npos && c.usable[dk] && !v_row.split(c.r[k], c.r[dk], distance(k, dk)))
+          c.links[k] |= kLinkDown;
+      }
+    }
+  });
+  // Segments: runs along the rows, counted at their first point (its left link may belong to
+  // the previous row, across the seam, so after all links are set; an integer sum, the same for
+  // any split).
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, g.size()), std::size_t{0},
+      [&](const tbb::blocked_range<std::size_t>& cells, std::size_t segments) {
+        for (std::size_t k = cells.begin(); k < cells.end(); ++k) {
+          if (!c.usable[k]) continue;
+          const std::size_t lk = g.left(k);
+          segments += lk == Grid::npos || !(c.links[lk] & kLinkRight);
+        }
+        return segments;
+      },
+      std::plus<>());
 }
 
 struct ObjectStats {
@@ -63,6 +83,13 @@ struct ObjectStats {
   std::array<double, 3> hi{-std::numeric_limits<double>::infinity(),
                            -std::numeric_limits<double>::infinity(),
                            -std::numeric_limits<double>::infinity()};
+  void merge(const ObjectStats& other) {
+    acc.merge(other.acc);
+    for (std::size_t i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], other.lo[i]);
+      hi[i] = std::max(hi[i], other.hi[i]);
+    }
+  }
   void add(const Eigen::Vector3d& p) {
     acc.add(p);
     for (int i = 0; i < 3; ++i) {
@@ -88,9 +115,11 @@ SegmentResult segment(Grid& grid, const SegmentOptions& o) {
   const auto valid = grid.get<std::uint8_t>(channel::kValid);
   const auto noisy = grid.find<std::uint8_t>(channel::kNoisy);
   c.usable.assign(grid.size(), 0);
-  for (std::size_t k = 0; k < grid.size(); ++k)
-    c.usable[k] = valid[k] && (noisy.empty() || !noisy[k]) && c.r[k] > 0.0 &&
-                  std::isfinite(c.x[k]) && std::isfinite(c.y[k]) && std::isfinite(c.z[k]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.size()), [&](const auto& cells) {
+    for (std::size_t k = cells.begin(); k < cells.end(); ++k)
+      c.usable[k] = valid[k] && (noisy.empty() || !noisy[k]) && c.r[k] > 0.0 &&
+                    std::isfinite(c.x[k]) && std::isfinite(c.y[k]) && std::isfinite(c.z[k]);
+  });
 
   SegmentResult result;
   result.method = o.method;
@@ -100,22 +129,40 @@ SegmentResult segment(Grid& grid, const SegmentOptions& o) {
   const std::vector<detail::EnvPlane> planes = detail::find_environment(c, o, env);
 
   // Objects: connected components of the remaining cells over the links (no neighbour search).
+  // Unions inside a fixed block of cells touch only its own sets, so the blocks unite in
+  // parallel; the links leaving a block are united afterwards, in order.
+  const FixedBlocks blocks{grid.size(), kBlock};
+  auto object_cell = [&](std::size_t k) { return c.usable[k] && env[k] < 0; };
   UnionFind uf(grid.size());
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    if (!c.usable[k] || env[k] >= 0) continue;
-    const std::size_t rk = grid.right(k), dk = grid.down(k);
-    const auto a = static_cast<std::uint32_t>(k);
-    if ((c.links[k] & kLinkRight) && env[rk] < 0) uf.unite(a, static_cast<std::uint32_t>(rk));
-    if ((c.links[k] & kLinkDown) && env[dk] < 0) uf.unite(a, static_cast<std::uint32_t>(dk));
-  }
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> leaving(blocks.count());
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!object_cell(k)) continue;
+      const auto a = static_cast<std::uint32_t>(k);
+      for (const std::size_t j : {(c.links[k] & kLinkRight) ? grid.right(k) : Grid::npos,
+                                  (c.links[k] & kLinkDown) ? grid.down(k) : Grid::npos}) {
+        if (j == Grid::npos || env[j] >= 0) continue;
+        if (j < end)
+          uf.unite(a, static_cast<std::uint32_t>(j));
+        else
+          leaving[b].push_back({a, static_cast<std::uint32_t>(j)});
+      }
+    }
+  });
+  for (const auto& links : leaving)
+    for (const auto& [a, j] : links) uf.unite(a, j);
+  std::vector<std::vector<std::uint32_t>> block_roots(blocks.count());
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const auto a = static_cast<std::uint32_t>(k);
+      if (object_cell(k) && uf.root(a) == a &&
+          uf.size_of_root(a) >= static_cast<std::uint32_t>(o.min_object_points))
+        block_roots[b].push_back(a);
+    }
+  });
   std::vector<std::uint32_t> roots;
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    const auto a = static_cast<std::uint32_t>(k);
-    if (c.usable[k] && env[k] < 0 && uf.find(a) == a &&
-        uf.size_of_root(a) >= static_cast<std::uint32_t>(o.min_object_points))
-      roots.push_back(a);
-  }
-  // Largest first; a root is its component's first-reached cell, so ties stay deterministic.
+  for (const auto& r : block_roots) roots.insert(roots.end(), r.begin(), r.end());
+  // Largest first; ties in grid order of their roots, so the ids stay deterministic.
   std::stable_sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
     return uf.size_of_root(a) > uf.size_of_root(b);
   });
@@ -125,13 +172,19 @@ SegmentResult segment(Grid& grid, const SegmentOptions& o) {
     root_id[roots[i]] = n_env + static_cast<std::int32_t>(i);
 
   auto seg = grid.add<std::int32_t>(channel::kSegment, -1);
+  std::vector<SumsById<ObjectStats>> block_stats(blocks.count());
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!c.usable[k]) continue;
+      const std::int32_t id =
+          env[k] >= 0 ? env[k] : root_id[uf.root(static_cast<std::uint32_t>(k))];
+      seg[k] = id;
+      if (id >= 0) block_stats[b].at(id).add(c.point(k));
+    }
+  });
   std::vector<ObjectStats> stats(planes.size() + roots.size());
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    if (!c.usable[k]) continue;
-    const std::int32_t id = env[k] >= 0 ? env[k] : root_id[uf.find(static_cast<std::uint32_t>(k))];
-    seg[k] = id;
-    if (id >= 0) stats[static_cast<std::size_t>(id)].add(c.point(k));
-  }
+  for (const auto& block : block_stats)
+    for (const auto& [id, s] : block.sums()) stats[static_cast<std::size_t>(id)].merge(s);
 
   result.objects.reserve(stats.size());
   for (std::size_t i = 0; i < stats.size(); ++i) {

@@ -20,6 +20,11 @@ class UnionFind {
     }
     return a;
   }
+  /// find() without shortening paths: safe from many threads at once while nothing unites.
+  std::uint32_t root(std::uint32_t a) const {
+    while (parent_[a] != a) a = parent_[a];
+    return a;
+  }
   void unite(std::uint32_t a, std::uint32_t b) {
     a = find(a);
     b = find(b);

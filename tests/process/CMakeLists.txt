@@ -3,7 +3,7 @@ helix_test(test_slow_angle_trig SOURCES test_slow_angle_trig.cpp LIBS helix_proc
 helix_test(test_report SOURCES test_report.cpp LIBS helix_process)
 helix_test(test_pipeline SOURCES test_pipeline.cpp LIBS helix_process)
 helix_test(test_plane_fit SOURCES test_plane_fit.cpp LIBS helix_process)
-helix_test(test_segment SOURCES test_segment.cpp LIBS helix_process)
+helix_test(test_segment SOURCES test_segment.cpp LIBS helix_process TBB::tbb)
 helix_test(test_triangulate SOURCES test_triangulate.cpp LIBS helix_process TBB::tbb Eigen3::Eigen)
 helix_test(test_sharp_edges SOURCES test_sharp_edges.cpp LIBS helix_process Eigen3::Eigen)
 helix_test(test_line_fit SOURCES test_line_fit.cpp LIBS helix_process Eigen3::Eigen)

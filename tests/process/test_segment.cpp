@@ -2,8 +2,10 @@
 // corner, a cylinder before a wall — for every breakpoint method — plus the spec parser, the
 // threshold equations and invariance under a rigid motion (a scan's pose).
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <numbers>
 #include <set>
 
@@ -233,6 +235,41 @@ TEST(Segment, PosedScanSegmentsTheSame) {
       EXPECT_NEAR(ra.objects[i].plane.rms_m, rb.objects[i].plane.rms_m, 1e-6);
     }
   }
+}
+
+// The passes over the cells run in fixed parallel blocks whose sums are merged in block order:
+// one thread or many give the same ids, points and planes, bit for bit. A room big enough for
+// many blocks, with planes of the environment and objects before them.
+TEST(Segment, SameSegmentsWithOneThreadOrMany) {
+  SynthScene room;
+  room.planes = {
+      {{0, 1, 0}, -1.5}, {{1, 0, 0}, 4.0}, {{0, 0, 1}, 3.0}, {{0, 0, 1}, -3.0}, {{0, 1, 0}, 2.5}};
+  room.cylinders = {{2.0, 0.5, 0.3, -1.5, 0.5}, {2.5, -1.0, 0.2, -1.5, 1.0}};
+  const Grid g0 = synth_grid(room, 300, 900, -80.0, -60.0, 0.18, 0.003);
+  Grid many = g0, single = g0;
+  const SegmentResult r_many = segment(many, SegmentOptions{});
+  SegmentResult r_single;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    r_single = segment(single, SegmentOptions{});
+  }
+  const auto seg_many = many.get<std::int32_t>(channel::kSegment);
+  const auto seg_single = single.get<std::int32_t>(channel::kSegment);
+  EXPECT_TRUE(std::equal(seg_many.begin(), seg_many.end(), seg_single.begin()));
+  EXPECT_EQ(r_many.segments, r_single.segments);
+  ASSERT_EQ(r_many.objects.size(), r_single.objects.size());
+  std::size_t environment = 0;
+  for (std::size_t i = 0; i < r_many.objects.size(); ++i) {
+    const ObjectInfo &a = r_many.objects[i], &b = r_single.objects[i];
+    EXPECT_EQ(a.points, b.points);
+    EXPECT_EQ(a.plane.normal, b.plane.normal);
+    EXPECT_EQ(a.plane.offset_m, b.plane.offset_m);
+    EXPECT_EQ(a.bbox_min_m, b.bbox_min_m);
+    EXPECT_EQ(a.extent_m, b.extent_m);
+    environment += a.environment;
+  }
+  EXPECT_GE(environment, 4u);                         // floor, ceiling, walls
+  EXPECT_GE(r_many.objects.size(), environment + 2);  // and the two cylinders
 }
 
 TEST(Breakpoints, DistanceIsTheLawOfCosinesAndThresholdsFollowTheEquations) {
