@@ -8,6 +8,7 @@ helix_library(process
     breakpoints.cpp
     segment_options.cpp
     environment.cpp
+    inlier_parts.cpp
     segment.cpp
     triangulate.cpp
     sharp_edges.cpp

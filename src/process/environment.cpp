@@ -8,10 +8,12 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "process/fixed_blocks.hpp"
+#include "process/inlier_parts.hpp"
 #include "process/plane_fit.hpp"
 #include "process/segment_cells.hpp"
 #include "process/union_find.hpp"
@@ -49,6 +51,61 @@ struct Plane {
 
 Plane from_fit(const PlaneFit& f) {
   return {f.normal, f.offset_m};
+}
+
+// Cells within this many tolerances of the sample's plane are kept as the band in which the
+// refit plane's inliers are looked for (a refit moves the plane by far less on any real scan;
+// where it moves more, every candidate is tested again).
+constexpr double kBandTolerances = 2.0;
+
+CellList concat(const std::vector<CellList>& lists) {
+  std::size_t total = 0;
+  for (const CellList& l : lists) total += l.size();
+  CellList all;
+  all.reserve(total);
+  for (const CellList& l : lists) all.insert(all.end(), l.begin(), l.end());
+  return all;
+}
+
+/// The cells of `cells` (in their order) within `within_m` of `plane`, in parallel blocks.
+CellList cells_near(const Cells& c, const CellList& cells, const Plane& plane, double within_m) {
+  const FixedBlocks blocks{cells.size(), kBlock};
+  std::vector<CellList> found(blocks.count());
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (plane.distance(c.point(cells[i])) < within_m) found[b].push_back(cells[i]);
+  });
+  return concat(found);
+}
+
+/// The TLS refit of `plane` on its inliers among every candidate, and its inliers: one pass over
+/// the candidates, which also keeps the band of cells near `plane`; the refit's inliers are then
+/// looked for in the band when the refit cannot have moved them out of it. The same inliers as
+/// testing every candidate against the refit, in far fewer tests: a scan is tested once per
+/// attempt instead of twice, and every later pass runs over the inliers only.
+std::pair<Plane, CellList> refit_inliers(const Cells& c, const CellList& candidates,
+                                         const Plane& plane, double tol, double max_norm_m) {
+  const double band_m = kBandTolerances * tol;
+  const FixedBlocks blocks{candidates.size(), kBlock};
+  std::vector<PlaneAccumulator> acc(blocks.count());
+  std::vector<CellList> band(blocks.count());
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3d q = c.point(candidates[i]);
+      const double d = plane.distance(q);
+      if (d < band_m) band[b].push_back(candidates[i]);
+      if (d < tol) acc[b].add(q);
+    }
+  });
+  PlaneAccumulator all;
+  for (const PlaneAccumulator& a : acc) all.merge(a);
+  if (all.count() < 3) return {plane, cells_near(c, concat(band), plane, tol)};
+  const Plane refit = from_fit(all.fit());
+  // |d_refit(q) − d(q)| ≤ |Δn|·|q| + |Δd| for every candidate q (|q| ≤ max_norm_m).
+  const double moved_m =
+      (refit.n - plane.n).norm() * max_norm_m + std::abs(refit.d - plane.d) + 1e-9;
+  if (tol + moved_m <= band_m) return {refit, cells_near(c, concat(band), refit, tol)};
+  return {refit, cells_near(c, candidates, refit, tol)};
 }
 
 }  // namespace
@@ -92,7 +149,8 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
   const double tol = o.env_tolerance_m;
   const std::size_t min_piece = static_cast<std::size_t>(o.min_object_points);
 
-  std::vector<std::uint32_t> candidates;
+  CellList candidates;
+  double max_norm_m = 0.0;  // of any candidate's point: bounds how far a refit moves a distance
   std::vector<std::uint8_t> inlier(n, 0);
   // Allocated once for every attempt, and reset only where an attempt's inliers touched them: a
   // fresh n-cell union-find per attempt made this stage's cost grow faster than the scan
@@ -106,7 +164,10 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     // pass over the whole grid per attempt was a quarter of this stage.
     if (attempt == 0) {
       for (std::size_t k = 0; k < n; ++k)
-        if (c.usable[k]) candidates.push_back(static_cast<std::uint32_t>(k));
+        if (c.usable[k]) {
+          candidates.push_back(static_cast<std::uint32_t>(k));
+          max_norm_m = std::max(max_norm_m, c.point(k).norm());
+        }
     } else {
       std::erase_if(candidates, [&](std::uint32_t k) { return env[k] >= 0 || tried[k]; });
     }
@@ -154,162 +215,39 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       }
     }
     if (best_score < 3) break;
-    // Refine on the sample, then on every candidate (TLS of the inliers, twice).
+    // Refine on the sample (TLS of the inliers, twice), then on every candidate.
     for (int it = 0; it < 2; ++it) {
       PlaneAccumulator acc;
       for (const auto& q : sample)
         if (best.distance(q) < tol) acc.add(q);
       if (acc.count() >= 3) best = from_fit(acc.fit());
     }
-    // The passes over every candidate run in fixed blocks (the same sums for any thread count,
-    // merged in block order); only the RANSAC draws and the boundary unions stay serial.
-    const FixedBlocks blocks{candidates.size(), kBlock};
-    auto cell_range = [&](std::size_t b) {
-      return std::pair{candidates[blocks.begin(b)], candidates[blocks.end(b) - 1]};
-    };
-    {
-      std::vector<PlaneAccumulator> acc(blocks.count());
-      for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-          const Eigen::Vector3d q = c.point(candidates[i]);
-          if (best.distance(q) < tol) acc[b].add(q);
-        }
-      });
-      for (std::size_t b = 1; b < acc.size(); ++b) acc[0].merge(acc[b]);
-      if (!acc.empty() && acc[0].count() >= 3) best = from_fit(acc[0].fit());
-    }
-    // Inliers, each its own set again; then the connected parts of the inliers over the grid's
-    // links. A block's cells are a range of the grid, so links inside it touch only its own
-    // sets (united in parallel); the few links leaving a block are united afterwards, in order.
-    std::vector<std::vector<std::array<std::uint32_t, 2>>> leaving(blocks.count());
+    CellList inliers;
+    std::tie(best, inliers) = refit_inliers(c, candidates, best, tol, max_norm_m);
+    // From here on the passes run over the inliers only, in fixed parallel blocks (the same sums
+    // for any thread count, merged in block order).
+    const FixedBlocks blocks{inliers.size(), kBlock};
     for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t k = candidates[i];
-        inlier[k] = best.distance(c.point(k)) < tol;
-        if (inlier[k]) uf.reset(k);
-      }
+      for (std::size_t i = begin; i < end; ++i) inlier[inliers[i]] = 1;
     });
-    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-      const auto [lo, hi] = cell_range(b);
-      for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t k = candidates[i];
-        if (!inlier[k]) continue;
-        for (const std::size_t j : {(c.links[k] & kLinkRight) ? g.right(k) : Grid::npos,
-                                    (c.links[k] & kLinkDown) ? g.down(k) : Grid::npos}) {
-          if (j == Grid::npos || !inlier[j]) continue;
-          const auto kj = static_cast<std::uint32_t>(j);
-          if (kj >= lo && kj <= hi)
-            uf.unite(k, kj);
-          else
-            leaving[b].push_back({k, kj});
-        }
-      }
-    });
-    for (const auto& links : leaving)
-      for (const auto& [k, j] : links) uf.unite(k, j);
-    // The largest part (the first in grid order of the largest size), and the roots of the parts
-    // that may count besides it: others of min_piece cells or more.
-    struct Roots {
-      std::uint32_t largest = 0, largest_size = 0;
-      std::vector<std::uint32_t> others;
-    };
-    std::vector<Roots> block_roots(blocks.count());
-    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-      Roots& r = block_roots[b];
-      for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t k = candidates[i];
-        if (!inlier[k] || uf.root(k) != k) continue;
-        const std::uint32_t size = uf.size_of_root(k);
-        if (size > r.largest_size) {
-          r.largest = k;
-          r.largest_size = size;
-        }
-        if (size >= min_piece) r.others.push_back(k);
-      }
-    });
-    std::uint32_t largest = 0, largest_size = 0;
-    for (const Roots& r : block_roots)
-      if (r.largest_size > largest_size) {
-        largest = r.largest;
-        largest_size = r.largest_size;
-      }
-    // The parts that count: the largest, and others big enough and not a thin strip (σ across
-    // ≥ the tolerance) — a strip is where the plane merely crosses another surface.
-    // Only parts that may count are summed: the largest is kept anyway, and one smaller than
-    // min_piece never is (the largest part is most of the inliers: summing it was half the
-    // stage's time).
-    std::vector<std::uint32_t> part_roots;
-    for (const Roots& r : block_roots)
-      for (const std::uint32_t root : r.others)
-        if (root != largest) {
-          part_of[root] = static_cast<std::int32_t>(part_roots.size());
-          part_roots.push_back(root);
-        }
-    std::vector<PlaneAccumulator> parts(part_roots.size());
-    {
-      std::vector<SumsById<PlaneAccumulator>> met(blocks.count());
-      for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-          const std::uint32_t k = candidates[i];
-          if (!inlier[k]) continue;
-          const std::int32_t part = part_of[uf.root(k)];
-          if (part >= 0) met[b].at(part).add(c.point(k));
-        }
-      });
-      for (const auto& block : met)
-        for (const auto& [part, acc] : block.sums())
-          parts[static_cast<std::size_t>(part)].merge(acc);
-    }
-    std::vector<std::uint8_t> part_kept(parts.size());
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      part_kept[i] = parts[i].in_plane_sigma_m()[1] >= tol;
-    auto kept = [&](std::uint32_t k) {
-      const std::uint32_t root = uf.root(k);
-      return root == largest ||
-             (part_of[root] >= 0 && part_kept[static_cast<std::size_t>(part_of[root])]);
-    };
-    // Every stride-th kept cell in grid order (at most kExtentSample): counted per block first,
-    // so each block knows which of its kept cells are taken.
-    std::vector<std::size_t> kept_before(blocks.count() + 1, 0);
-    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-      std::size_t count = 0;
-      for (std::size_t i = begin; i < end; ++i)
-        count += inlier[candidates[i]] && kept(candidates[i]);
-      kept_before[b + 1] = count;
-    });
-    for (std::size_t b = 0; b < blocks.count(); ++b) kept_before[b + 1] += kept_before[b];
-    const std::size_t kept_count = kept_before.back();
-    const std::size_t stride = kept_count / kExtentSample + 1;
-    std::vector<Eigen::Vector3d> kept_points((kept_count + stride - 1) / stride);
-    for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-      std::size_t j = kept_before[b];
-      for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t k = candidates[i];
-        if (!inlier[k] || !kept(k)) continue;
-        if (j % stride == 0) kept_points[j / stride] = c.point(k);
-        ++j;
-      }
-    });
+    InlierParts parts(c, inliers, inlier, uf, part_of, min_piece, tol);
     // Its extent over every kept part: an object before a wall cuts the wall in two.
-    const Eigen::Vector2d extent = robust_extent_m(kept_points);
-    const bool environment = largest_size >= min_piece && extent[0] >= o.env_min_extent_m;
+    const Eigen::Vector2d extent = robust_extent_m(parts.kept_points(kExtentSample));
+    const bool environment = parts.largest_size() >= min_piece && extent[0] >= o.env_min_extent_m;
     const auto id = static_cast<std::int32_t>(planes.size());
     for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t k = candidates[i];
-        if (!inlier[k]) continue;
+        const std::uint32_t k = inliers[i];
         // An environment plane claims all its points: the strips only mislead the size test, and
         // a short arc of floor between two objects is floor too. An object's plane is left alone.
         if (environment)
           env[k] = id;
-        else if (kept(k))
+        else if (parts.kept(k))
           tried[k] = 1;  // look elsewhere next time
+        inlier[k] = 0;
       }
     });
-    for (const std::uint32_t root : part_roots) part_of[root] = -1;
-    for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) inlier[candidates[i]] = 0;
-    });
+    parts.clear();
     if (!environment) continue;
     planes.push_back({best.n, best.d, extent});
   }
