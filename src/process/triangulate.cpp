@@ -9,6 +9,8 @@
 #include <numbers>
 #include <vector>
 
+#include "process/fixed_blocks.hpp"
+
 namespace helix::process {
 
 const ParamTable<TriangulateOptions>& TriangulateOptions::params() {
@@ -242,18 +244,30 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
   // Vertices: only the cells a triangle uses, in grid order.
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t j = 0; j < cols; j += s) mesher.mark(i, j, code.data());
+  // Numbered in fixed blocks of cells (parallel): each block's count, then its vertices from its
+  // offset on — the same numbering as one pass in grid order.
+  const FixedBlocks cell_blocks{grid.size(), std::size_t{1} << 16};
+  std::vector<std::uint32_t> first(cell_blocks.count() + 1, 0);
+  for_each_block(cell_blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    std::uint32_t used = 0;
+    for (std::size_t k = begin; k < end; ++k) used += (code[k] & kUsed) != 0;
+    first[b + 1] = used;
+  });
+  for (std::size_t b = 0; b < cell_blocks.count(); ++b) first[b + 1] += first[b];
   std::vector<std::uint32_t> vertex_of(grid.size());
-  std::uint32_t n = 0;
-  for (std::size_t k = 0; k < grid.size(); ++k)
-    if (code[k] & kUsed) vertex_of[k] = n++;
-  mesh.vertex_cell.reserve(n);
-  mesh.vertices_m.reserve(n);
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    if (!(code[k] & kUsed)) continue;
-    mesh.vertex_cell.push_back(static_cast<std::uint32_t>(k));
-    mesh.vertices_m.push_back(
-        {static_cast<float>(in.x[k]), static_cast<float>(in.y[k]), static_cast<float>(in.z[k])});
-  }
+  mesh.vertex_cell.resize(first.back());
+  mesh.vertices_m.resize(first.back());
+  for_each_block(cell_blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    std::uint32_t v = first[b];
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!(code[k] & kUsed)) continue;
+      vertex_of[k] = v;
+      mesh.vertex_cell[v] = static_cast<std::uint32_t>(k);
+      mesh.vertices_m[v] = {static_cast<float>(in.x[k]), static_cast<float>(in.y[k]),
+                            static_cast<float>(in.z[k])};
+      ++v;
+    }
+  });
 
   mesh.triangles.resize(offset[blocks]);
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
