@@ -17,6 +17,12 @@ struct FixedBlocks {
   std::size_t n = 0;
   std::size_t block = 1;  ///< items per block (the last may have fewer)
 
+  /// Blocks of whole rows of `cols` cells, about `cells` cells each (at least one row).
+  static FixedBlocks of_rows(std::size_t rows, std::size_t cols,
+                             std::size_t cells = std::size_t{1} << 16) {
+    return {rows, std::max<std::size_t>(1, cells / std::max<std::size_t>(1, cols))};
+  }
+
   std::size_t count() const { return (n + block - 1) / block; }
   std::size_t begin(std::size_t b) const { return b * block; }
   std::size_t end(std::size_t b) const { return std::min(n, (b + 1) * block); }

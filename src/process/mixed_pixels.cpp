@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/huge_pages.hpp"
+#include "process/fixed_blocks.hpp"
 
 namespace helix::process {
 
@@ -145,6 +146,58 @@ bool vertical_mix(const Cells& c, const NoiseOptions& o, std::size_t k, std::siz
          c.amplitude[near] - c.amplitude[k] >= static_cast<float>(o.amplitude_drop);
 }
 
+/// Between the rows [row_begin, row_end): each vertical pair is tested once, from both of its
+/// points, in a loop without branches over the two rows' contiguous channels. The pair above
+/// row_begin is tested first, so a block of rows needs nothing from its neighbours.
+void vertical_flags(const Cells& c, const NoiseOptions& o, const NoiseModel& noise,
+                    const JumpTest& col_jump, const Grid& grid, std::size_t row_begin,
+                    std::size_t row_end, std::span<std::uint8_t> flags) {
+  const std::size_t rows = grid.rows(), cols = grid.cols();
+  const double sigmas2 = col_jump.sigmas2, jump2 = col_jump.min_jump2_m2;
+  std::vector<std::uint8_t> up(cols, 0), down(cols, 0), next_up(cols, 0);
+  std::vector<double> sig2(cols, 0.0), next_sig2(cols, 0.0);
+  auto row_sigma2 = [&](std::size_t i, std::vector<double>& out) {
+    for (std::size_t j = 0; j < cols; ++j) out[j] = noise.sigma2(c.amplitude, i * cols + j);
+  };
+  const std::size_t first = row_begin > 0 ? row_begin - 1 : 0;
+  if (first < row_end) row_sigma2(first, sig2);
+  const double s2v = col_jump.sin2_min;
+  for (std::size_t i = first; i < row_end; ++i) {
+    const std::size_t row0 = i * cols;
+    if (i + 1 < rows) {
+      row_sigma2(i + 1, next_sig2);
+      const double *x0 = &c.x[row0], *y0 = &c.y[row0], *z0 = &c.z[row0];
+      const double *x1 = x0 + cols, *y1 = y0 + cols, *z1 = z0 + cols;
+      const std::uint8_t *v0 = &c.valid[row0], *v1 = v0 + cols;
+      for (std::size_t j = 0; j < cols; ++j) {
+        const double dx = x1[j] - x0[j], dy = y1[j] - y0[j], dz = z1[j] - z0[j];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        const double cx = y0[j] * z1[j] - z0[j] * y1[j], cy = z0[j] * x1[j] - x0[j] * z1[j],
+                     cz = x0[j] * y1[j] - y0[j] * x1[j];
+        const double cross2 = cx * cx + cy * cy + cz * cz, limit = s2v * d2;
+        const double p2 = x0[j] * x0[j] + y0[j] * y0[j] + z0[j] * z0[j];
+        const double q2 = x1[j] * x1[j] + y1[j] * y1[j] + z1[j] * z1[j];
+        const bool long_enough =
+            (v0[j] & v1[j]) && d2 >= jump2 && d2 >= sigmas2 * (sig2[j] + next_sig2[j]);
+        down[j] = static_cast<std::uint8_t>(long_enough & (cross2 < limit * p2));
+        next_up[j] = static_cast<std::uint8_t>(long_enough & (cross2 < limit * q2));
+      }
+    } else {
+      std::fill(down.begin(), down.end(), std::uint8_t{0});
+      std::fill(next_up.begin(), next_up.end(), std::uint8_t{0});
+    }
+    for (std::size_t j = 0; i >= row_begin && j < cols; ++j) {
+      if (!(up[j] | down[j])) continue;
+      const std::size_t k = row0 + j;
+      const std::size_t a = i > 0 ? k - cols : Grid::npos, b = i + 1 < rows ? k + cols : Grid::npos;
+      if (c.valid[k] && vertical_mix(c, o, k, a, b, up[j] != 0, down[j] != 0))
+        flags[k] |= mixed_flag::kVerticalMixed;
+    }
+    std::swap(up, next_up);
+    std::swap(sig2, next_sig2);
+  }
+}
+
 }  // namespace
 
 void mixed_pixel_flags(const Grid& grid, const NoiseOptions& o, std::span<std::uint8_t> flags) {
@@ -172,49 +225,11 @@ void mixed_pixel_flags(const Grid& grid, const NoiseOptions& o, std::span<std::u
       row_runs(c, row_jump, max_run, i * cols, (i + 1) * cols, flags);
   }
 
-  // Between the rows: each vertical pair is tested once, from both of its points, in a loop
-  // without branches over the two rows' contiguous channels.
-  std::vector<std::uint8_t> up(cols, 0), down(cols, 0), next_up(cols, 0);
-  std::vector<double> sig2(cols, 0.0), next_sig2(cols, 0.0);
-  auto row_sigma2 = [&](std::size_t i, std::vector<double>& out) {
-    for (std::size_t j = 0; j < cols; ++j) out[j] = noise.sigma2(c.amplitude, i * cols + j);
-  };
-  if (rows > 0) row_sigma2(0, sig2);
-  const double s2v = col_jump.sin2_min;
-  for (std::size_t i = 0; i < rows; ++i) {
-    const std::size_t row0 = i * cols;
-    if (i + 1 < rows) {
-      row_sigma2(i + 1, next_sig2);
-      const double *x0 = &c.x[row0], *y0 = &c.y[row0], *z0 = &c.z[row0];
-      const double *x1 = x0 + cols, *y1 = y0 + cols, *z1 = z0 + cols;
-      const std::uint8_t *v0 = &c.valid[row0], *v1 = v0 + cols;
-      for (std::size_t j = 0; j < cols; ++j) {
-        const double dx = x1[j] - x0[j], dy = y1[j] - y0[j], dz = z1[j] - z0[j];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        const double cx = y0[j] * z1[j] - z0[j] * y1[j], cy = z0[j] * x1[j] - x0[j] * z1[j],
-                     cz = x0[j] * y1[j] - y0[j] * x1[j];
-        const double cross2 = cx * cx + cy * cy + cz * cz, limit = s2v * d2;
-        const double p2 = x0[j] * x0[j] + y0[j] * y0[j] + z0[j] * z0[j];
-        const double q2 = x1[j] * x1[j] + y1[j] * y1[j] + z1[j] * z1[j];
-        const bool long_enough =
-            (v0[j] & v1[j]) && d2 >= jump2 && d2 >= sigmas2 * (sig2[j] + next_sig2[j]);
-        down[j] = static_cast<std::uint8_t>(long_enough & (cross2 < limit * p2));
-        next_up[j] = static_cast<std::uint8_t>(long_enough & (cross2 < limit * q2));
-      }
-    } else {
-      std::fill(down.begin(), down.end(), std::uint8_t{0});
-      std::fill(next_up.begin(), next_up.end(), std::uint8_t{0});
-    }
-    for (std::size_t j = 0; j < cols; ++j) {
-      if (!(up[j] | down[j])) continue;
-      const std::size_t k = row0 + j;
-      const std::size_t a = i > 0 ? k - cols : Grid::npos, b = i + 1 < rows ? k + cols : Grid::npos;
-      if (c.valid[k] && vertical_mix(c, o, k, a, b, up[j] != 0, down[j] != 0))
-        flags[k] |= mixed_flag::kVerticalMixed;
-    }
-    std::swap(up, next_up);
-    std::swap(sig2, next_sig2);
-  }
+  // Between the rows, in fixed parallel blocks of rows (each flags only its own rows).
+  const auto blocks = FixedBlocks::of_rows(rows, cols);
+  for_each_block(blocks, [&](std::size_t, std::size_t row_begin, std::size_t row_end) {
+    vertical_flags(c, o, noise, col_jump, grid, row_begin, row_end, flags);
+  });
 }
 
 }  // namespace helix::process

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
+#include "process/fixed_blocks.hpp"
 #include "process/mixed_pixels.hpp"
 
 namespace helix::process {
@@ -74,36 +76,46 @@ NoiseResult mark_noise(Grid& grid, std::span<const TourResolution> res, const No
   const std::size_t rows = grid.rows(), cols = grid.cols(), n = grid.size();
   const bool helix = grid.is_helix();
 
-  for (std::size_t i = 0; i < rows; ++i) {
-    const double threshold = res[i].vertical_m;  // 3.3.2.2: threshold(i) = vertical resolution(i)
-    for (std::size_t j = 0; j < cols; ++j) {
-      const std::size_t k = i * cols + j;
-      if (!c.valid[k]) {
-        noisy[k] = 0;
-        continue;
+  // Each cell reads its neighbours' ranges and writes only its own flag: fixed parallel blocks
+  // of rows, their counts summed in order.
+  const auto blocks = FixedBlocks::of_rows(rows, cols);
+  std::vector<std::size_t> noisy_in(blocks.count(), 0);
+  for_each_block(blocks, [&](std::size_t block, std::size_t row_begin, std::size_t row_end) {
+    std::size_t count = 0;
+    for (std::size_t i = row_begin; i < row_end; ++i) {
+      // 3.3.2.2: threshold(i) = vertical resolution(i)
+      const double threshold = res[i].vertical_m;
+      for (std::size_t j = 0; j < cols; ++j) {
+        const std::size_t k = i * cols + j;
+        if (!c.valid[k]) {
+          noisy[k] = 0;
+          continue;
+        }
+        // Horizontal neighbours run across the tour seam on a helix (SPEC §3.5).
+        const std::size_t left = j > 0 || (helix && k > 0) ? k - 1 : npos;
+        const std::size_t right = j + 1 < cols || (helix && k + 1 < n) ? k + 1 : npos;
+        const std::size_t up = i > 0 ? k - cols : npos;
+        const std::size_t down = i + 1 < rows ? k + cols : npos;
+        const bool tested = threshold > 0;
+        bool is_noisy = tested && spike(c, k, left, right, threshold);           // Eq. 3.30
+        const bool vertical_spike = tested && spike(c, k, up, down, threshold);  // Eq. 3.31
+        if (!mixed) {
+          is_noisy = is_noisy || vertical_spike;
+        } else {
+          // Eq. 3.31 only for a point its row does not support: rows lie far apart on a helix,
+          // and a strip of wall seen between the floor and a board stands out from both rows
+          // while continuing smoothly along its own.
+          const std::uint8_t f = noisy[k];
+          is_noisy = is_noisy || (vertical_spike && !(f & mixed_flag::kRowSupported)) ||
+                     (f & (mixed_flag::kRowMixed | mixed_flag::kVerticalMixed)) != 0;
+        }
+        noisy[k] = is_noisy ? 1 : 0;
+        count += is_noisy ? 1 : 0;
       }
-      // Horizontal neighbours run across the tour seam on a helix (SPEC §3.5).
-      const std::size_t left = j > 0 || (helix && k > 0) ? k - 1 : npos;
-      const std::size_t right = j + 1 < cols || (helix && k + 1 < n) ? k + 1 : npos;
-      const std::size_t up = i > 0 ? k - cols : npos;
-      const std::size_t down = i + 1 < rows ? k + cols : npos;
-      const bool tested = threshold > 0;
-      bool is_noisy = tested && spike(c, k, left, right, threshold);           // Eq. 3.30
-      const bool vertical_spike = tested && spike(c, k, up, down, threshold);  // Eq. 3.31
-      if (!mixed) {
-        is_noisy = is_noisy || vertical_spike;
-      } else {
-        // Eq. 3.31 only for a point its row does not support: rows lie far apart on a helix, and
-        // a strip of wall seen between the floor and a board stands out from both rows while
-        // continuing smoothly along its own.
-        const std::uint8_t f = noisy[k];
-        is_noisy = is_noisy || (vertical_spike && !(f & mixed_flag::kRowSupported)) ||
-                   (f & (mixed_flag::kRowMixed | mixed_flag::kVerticalMixed)) != 0;
-      }
-      noisy[k] = is_noisy ? 1 : 0;
-      result.noisy_points += is_noisy ? 1 : 0;
     }
-  }
+    noisy_in[block] = count;
+  });
+  for (const std::size_t count : noisy_in) result.noisy_points += count;
   return result;
 }
 

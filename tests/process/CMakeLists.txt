@@ -8,7 +8,7 @@ helix_test(test_triangulate SOURCES test_triangulate.cpp LIBS helix_process TBB:
 helix_test(test_sharp_edges SOURCES test_sharp_edges.cpp LIBS helix_process Eigen3::Eigen)
 helix_test(test_line_fit SOURCES test_line_fit.cpp LIBS helix_process Eigen3::Eigen)
 helix_test(test_resolution SOURCES test_resolution.cpp LIBS helix_process)
-helix_test(test_noise SOURCES test_noise.cpp LIBS helix_process)
+helix_test(test_noise SOURCES test_noise.cpp LIBS helix_process TBB::tbb)
 helix_test(test_noise_truth SOURCES test_noise_truth.cpp ${PROJECT_SOURCE_DIR}/bench/noise_truth.cpp
            LIBS helix_process helix_sim)
 target_include_directories(test_noise_truth PRIVATE ${PROJECT_SOURCE_DIR}/bench)

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <random>
@@ -274,6 +275,40 @@ TEST(Noise, OffClearsTheChannelAndBadInputIsAUsageError) {
   EXPECT_THROW(mark_noise(g, res, o), Error);
   o = {};
   EXPECT_THROW(mark_noise(g, std::span(res).first(1), o), Error);
+}
+
+// The cells are marked in fixed parallel blocks of rows: one thread or many mark the same cells.
+// Boxes of varying depth before a wall, in a grid of many blocks, with range noise and dimmer
+// returns at the edges so every test (spikes, runs, vertical mixes, amplitude drop) has work.
+TEST(Noise, SameCellsWithOneThreadOrMany) {
+  BeamGrid b;
+  b.rows = 240;
+  b.cols = 1500;
+  b.helix = true;
+  b.row_step_rad = 0.004;
+  b.first_q2_rad = -0.5;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise_m(0.0, 0.004);
+  Grid g0 = make_grid(b, [&](std::size_t i, std::size_t j, double q1, double q2) {
+    const bool box = (j / 60) % 3 == 1 && (i / 40) % 2 == 0;
+    const double depth = box ? 1.0 + 0.2 * static_cast<double>((j / 180) % 4) : 0.0;
+    return wall_range(3.0 - depth, q1, q2) + noise_m(rng);
+  });
+  auto amp = g0.get<float>(channel::kAmplitude);
+  for (std::size_t k = 0; k < g0.size(); ++k)
+    if (k % 60 == 0 || k % 60 == 59) amp[k] = 40.0f;
+  for (const char* method : {"thesis", "mixed"}) {
+    SCOPED_TRACE(method);
+    Grid many = g0, single = g0;
+    const std::set<Cell> from_many = run(many, method);
+    std::set<Cell> from_single;
+    {
+      tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+      from_single = run(single, method);
+    }
+    EXPECT_EQ(from_many, from_single);
+    EXPECT_GT(from_many.size(), 100u);
+  }
 }
 
 TEST(Noise, ParamTableDescribesEveryOption) {
