@@ -35,14 +35,13 @@ bool has_range(const Sample& s) {
   return s.range_m > 0.0 && (s.status & kNoRangeStatus) == 0;
 }
 
-/// The three passes. With `owned` (the lean form), the samples are freed after pass 2 and only
-/// the points' channels are made.
+/// The three passes. Without `owned`, every channel is made; with it (the lean form), the samples
+/// it holds are freed after pass 2 and only the points' channels are made.
 PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& rig,
                             const PreprocessOptions& options, std::vector<Sample>* owned) {
   PreprocessOptions::params().validate(options);
   validate(rig, "rig profile");
   const auto counts = static_cast<std::uint32_t>(rig.azimuth_counts_per_rev);
-  const bool all_channels = owned == nullptr;
 
   PreprocessResult result;
   result.input_samples = samples.size();
@@ -57,7 +56,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
   auto e2 = grid.add<double>(channel::kE2Deg, 0.0);
   auto amplitude = grid.add<float>(channel::kAmplitude, 0.0f);
   const std::span<std::int32_t> n_samples =
-      all_channels ? grid.add<std::int32_t>(channel::kSamples, 0) : std::span<std::int32_t>();
+      owned ? std::span<std::int32_t>() : grid.add<std::int32_t>(channel::kSamples, 0);
   LargeVector<std::int32_t> n_ranged(grid.size(), 0);
   // E2 of samples without a range, kept apart so a point's elevation is the mean over the samples
   // whose ranges made it; allocated only if such samples occur (and only for the e2 channel of
@@ -82,7 +81,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
     previous = s.raw_e1;
     const double e2_deg = unwrap_e2(s.e2_deg);
     const std::size_t k = tour * counts + (s.raw_e1 - 1);
-    if (all_channels) ++n_samples[k];
+    if (!owned) ++n_samples[k];
     if (has_range(s)) {
       range[k] += s.range_m;
       e2[k] += e2_deg;
@@ -90,7 +89,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
       ++n_ranged[k];
     } else {
       ++result.no_range_samples;
-      if (!all_channels) continue;
+      if (owned) continue;
       if (e2_unranged.empty()) e2_unranged.assign(grid.size(), 0.0);
       e2_unranged[k] += e2_deg;
     }
@@ -103,11 +102,10 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
 
   // Pass 3 (Eqs. 3.21–3.24): averages, beam angles and Cartesian coordinates per cell. The azimuth
   // depends only on the column, so its cosine and sine come from a table (Ouster-style LUT).
-  const std::span<double> q1 =
-      all_channels ? grid.add<double>(channel::kQ1Rad, 0.0) : std::span<double>();
+  const std::span<double> q1 = owned ? std::span<double>() : grid.add<double>(channel::kQ1Rad, 0.0);
   const std::span<double> q2 =
-      all_channels ? grid.add<double>(channel::kQ2Rad, std::numeric_limits<double>::quiet_NaN())
-                   : std::span<double>();
+      owned ? std::span<double>()
+            : grid.add<double>(channel::kQ2Rad, std::numeric_limits<double>::quiet_NaN());
   auto x = grid.add<double>(channel::kXM, std::numeric_limits<double>::quiet_NaN());
   auto y = grid.add<double>(channel::kYM, std::numeric_limits<double>::quiet_NaN());
   auto z = grid.add<double>(channel::kZM, std::numeric_limits<double>::quiet_NaN());
@@ -124,7 +122,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
   SlowAngleTrig q2_trig;
   for (std::size_t row = 0, k = 0; row < grid.rows(); ++row) {
     for (std::uint32_t j = 0; j < counts; ++j, ++k) {
-      if (all_channels) {
+      if (!owned) {
         q1[k] = q1_of_col[j];
         if (n_samples[k] == 0) continue;
         // The cell's elevation: over its ranged samples, or over all when none had a range; the
@@ -134,8 +132,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
         q2[k] = geometry.q2_rad(e2[k]);
       }
       if (n_ranged[k] == 0) continue;
-      const double q2_rad =
-          all_channels ? q2[k] : geometry.q2_rad(reduce_e2_deg(e2[k] / n_ranged[k]));
+      const double q2_rad = owned ? geometry.q2_rad(reduce_e2_deg(e2[k] / n_ranged[k])) : q2[k];
       const double r = range[k] / n_ranged[k];
       range[k] = r;
       amplitude[k] /= static_cast<float>(n_ranged[k]);
@@ -148,7 +145,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
       result.averaged_from_samples += static_cast<std::uint64_t>(n_ranged[k]);
     }
   }
-  if (!all_channels) grid.remove(channel::kE2Deg);  // a sum of elevations; no stage reads it
+  if (owned) grid.remove(channel::kE2Deg);  // a sum of elevations; no stage reads it
   result.grid = std::move(grid);
   return result;
 }
