@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <optional>
+#include <utility>
 
 #include "cli/common.hpp"
 #include "cli/verbs.hpp"
@@ -68,8 +69,9 @@ int convert_to_mesh(const ConvertArgs& args, const std::string& ext, io::FileFor
   if (in_format == io::FileFormat::organized) {
     grid = io::read_organized_scan(args.input);
   } else {
-    const io::RawScan scan = io::load_raw_scan(args.input, rig);
-    grid = std::move(process::preprocess(scan.samples, scan.rig).grid);
+    io::RawScan scan = io::load_raw_scan(args.input, rig);
+    // As `helixscan process` runs it: the stages read only the points' channels.
+    grid = std::move(process::preprocess_points(std::move(scan.samples), scan.rig).grid);
   }
   process::PipelineOptions options;
   options.stages.erase(options.stages.begin());  // preprocessing is done (or not needed)
@@ -117,14 +119,17 @@ int run_convert(const ConvertArgs& args) {
     return 0;
   }
 
-  const io::RawScan scan = io::load_raw_scan(args.input, rig);
+  io::RawScan scan = io::load_raw_scan(args.input, rig);
   if (is_cloud_extension(ext) || (ext == "txt" && args.preprocessed)) {
-    const process::PreprocessResult pre = process::preprocess(scan.samples, scan.rig);
+    // Only the points are written: the lean form (no beam angles, E2 or sample counts), which
+    // frees the samples once they are summed into cells.
+    const process::PreprocessResult pre =
+        process::preprocess_points(std::move(scan.samples), scan.rig);
     if (ext == "txt")
       io::write_preprocessed_text(args.output, pre.grid);
     else
       io::write_cloud(args.output, io::cloud_from_grid(pre.grid), {args.ascii});
-    fmt::print("{} → {}: {} samples, {} tours, {}\n", args.input, args.output, scan.samples.size(),
+    fmt::print("{} → {}: {} samples, {} tours, {}\n", args.input, args.output, pre.input_samples,
                pre.grid.rows(), describe(pre.points, "points"));
     return 0;
   }
