@@ -6,14 +6,14 @@
 #include "io/hxs_reader.hpp"
 #include "io/ply_reader.hpp"
 #include "io/thesis_text.hpp"
+#include "shared_data.hpp"
 
 namespace helix {
 namespace {
 
 using test::helixscan;
 
-const std::string kDemo =
-    (std::filesystem::path(HELIX_SOURCE_DIR) / "data/demo/wall-and-board.txt").string();
+const std::string kDemo = io::testing::source_path("data/demo/wall-and-board.txt");
 
 TEST(ConvertCli, TextToRecordingAndBackKeepsEverySample) {
   const std::string dir = test::test_dir();

@@ -21,11 +21,8 @@ using nlohmann::json;
 using test::CliRun;
 using test::helixscan;
 
-const std::string kDemo =
-    (std::filesystem::path(HELIX_SOURCE_DIR) / "data/demo/wall-and-board.txt").string();
-const std::string kOuster = (std::filesystem::path(HELIX_SOURCE_DIR) /
-                             "tests/data/real/ouster-os1-32/OS-1-32-G_v2.1.1_1024x10.pcap")
-                                .string();
+const std::string kDemo = io::testing::source_path("data/demo/wall-and-board.txt");
+const std::string kOuster = io::testing::repo_data("ouster-os1-32/OS-1-32-G_v2.1.1_1024x10.pcap");
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;

@@ -7,14 +7,14 @@
 #include "cli/cli_run.hpp"
 #include "io/ply_reader.hpp"
 #include "io/preprocessed_text.hpp"
+#include "shared_data.hpp"
 
 namespace helix {
 namespace {
 
 using test::helixscan;
 
-const std::string kDemo =
-    (std::filesystem::path(HELIX_SOURCE_DIR) / "data/demo/wall-and-board.txt").string();
+const std::string kDemo = io::testing::source_path("data/demo/wall-and-board.txt");
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;

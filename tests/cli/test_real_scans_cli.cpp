@@ -21,9 +21,7 @@ namespace {
 using test::CliRun;
 using test::helixscan;
 
-const std::string kOuster = (std::filesystem::path(HELIX_SOURCE_DIR) /
-                             "tests/data/real/ouster-os1-32/OS-1-32-G_v2.1.1_1024x10.pcap")
-                                .string();
+const std::string kOuster = io::testing::repo_data("ouster-os1-32/OS-1-32-G_v2.1.1_1024x10.pcap");
 
 nlohmann::json inspect_json(const std::string& path) {
   const CliRun r = helixscan("inspect --json " + path);

@@ -11,6 +11,7 @@
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/scene/optics.hpp"
 #include "device/sim/scene/scene_file.hpp"
+#include "shared_data.hpp"
 
 namespace helix::sim {
 namespace {
@@ -61,7 +62,7 @@ TEST_P(EachBuiltin, LoadsAndMatchesItsShippedFile) {
   EXPECT_EQ(s.name, GetParam());
   EXPECT_FALSE(s.reference_beams.empty());
   const Scene file = load_scene_file(
-      (std::filesystem::path(HELIX_SOURCE_DIR) / "scenes" / (GetParam() + ".json")).string());
+      io::testing::source_path(std::filesystem::path("scenes") / (GetParam() + ".json")));
   ASSERT_EQ(file.surfaces.size(), s.surfaces.size());
   for (std::size_t i = 0; i < s.surfaces.size(); ++i)
     EXPECT_EQ(file.surfaces[i].name, s.surfaces[i].name);

@@ -11,11 +11,12 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "shared_data.hpp"
 
 namespace helix::io::testing {
 
 inline std::string fixture_path(const std::string& name) {
-  return (std::filesystem::path(HELIX_SOURCE_DIR) / "tests/io/fixtures" / name).string();
+  return source_path(std::filesystem::path("tests/io/fixtures") / name);
 }
 
 /// A fresh directory for one test (removed at the end), unique per process and test.

@@ -21,8 +21,7 @@
 namespace helix::process {
 namespace {
 
-const std::string kDemo =
-    (std::filesystem::path(HELIX_SOURCE_DIR) / "data/demo/wall-and-board.txt").string();
+const std::string kDemo = io::testing::source_path("data/demo/wall-and-board.txt");
 const std::string kOuster = io::testing::repo_data("ouster-os1-32/OS-1-32-G_v2.1.1_1024x10.pcap");
 
 PipelineOptions with_line_fit() {
