@@ -1,5 +1,6 @@
 #include "process/preprocess.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -7,6 +8,7 @@
 
 #include "core/beam_geometry.hpp"
 #include "core/e2_unwrap.hpp"
+#include "process/fixed_blocks.hpp"
 #include "process/slow_angle_trig.hpp"
 
 namespace helix::process {
@@ -119,31 +121,43 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
     q1_trig[j] = {std::sin(q1_of_col[j]), std::cos(q1_of_col[j])};
   }
 
-  SlowAngleTrig q2_trig;
-  for (std::size_t row = 0, k = 0; row < grid.rows(); ++row) {
-    for (std::uint32_t j = 0; j < counts; ++j, ++k) {
-      if (!owned) {
-        q1[k] = q1_of_col[j];
-        if (n_samples[k] == 0) continue;
-        // The cell's elevation: over its ranged samples, or over all when none had a range; the
-        // channel keeps the encoder's [0, 360).
-        e2[k] =
-            reduce_e2_deg(n_ranged[k] > 0 ? e2[k] / n_ranged[k] : e2_unranged[k] / n_samples[k]);
-        q2[k] = geometry.q2_rad(e2[k]);
+  // Rows in fixed parallel blocks, each with its own rotation of Q2 (started exactly at the
+  // block's first cell), their counts summed in block order: the same grid for any thread count.
+  const auto blocks = FixedBlocks::of_rows(grid.rows(), counts);
+  std::vector<std::array<std::uint64_t, 2>> counted(blocks.count(), {0, 0});
+  for_each_block(blocks, [&](std::size_t block, std::size_t row_begin, std::size_t row_end) {
+    SlowAngleTrig q2_trig;
+    std::uint64_t points = 0, averaged = 0;
+    for (std::size_t row = row_begin, k = row_begin * counts; row < row_end; ++row) {
+      for (std::uint32_t j = 0; j < counts; ++j, ++k) {
+        if (!owned) {
+          q1[k] = q1_of_col[j];
+          if (n_samples[k] == 0) continue;
+          // The cell's elevation: over its ranged samples, or over all when none had a range;
+          // the channel keeps the encoder's [0, 360).
+          e2[k] =
+              reduce_e2_deg(n_ranged[k] > 0 ? e2[k] / n_ranged[k] : e2_unranged[k] / n_samples[k]);
+          q2[k] = geometry.q2_rad(e2[k]);
+        }
+        if (n_ranged[k] == 0) continue;
+        const double q2_rad = owned ? geometry.q2_rad(reduce_e2_deg(e2[k] / n_ranged[k])) : q2[k];
+        const double r = range[k] / n_ranged[k];
+        range[k] = r;
+        amplitude[k] /= static_cast<float>(n_ranged[k]);
+        AngleTrig q2_sc;
+        // Q2 creeps up along the tour: rotate, don't recompute.
+        q2_trig(q2_rad, q2_sc.sin, q2_sc.cos);
+        BeamGeometry::xyz_m(r, q1_trig[j], q2_sc, x[k], y[k], z[k]);
+        valid[k] = 1;
+        ++points;
+        averaged += static_cast<std::uint64_t>(n_ranged[k]);
       }
-      if (n_ranged[k] == 0) continue;
-      const double q2_rad = owned ? geometry.q2_rad(reduce_e2_deg(e2[k] / n_ranged[k])) : q2[k];
-      const double r = range[k] / n_ranged[k];
-      range[k] = r;
-      amplitude[k] /= static_cast<float>(n_ranged[k]);
-      AngleTrig q2_sc;
-      q2_trig(q2_rad, q2_sc.sin,
-              q2_sc.cos);  // Q2 creeps up along the tour: rotate, don't recompute
-      BeamGeometry::xyz_m(r, q1_trig[j], q2_sc, x[k], y[k], z[k]);
-      valid[k] = 1;
-      ++result.points;
-      result.averaged_from_samples += static_cast<std::uint64_t>(n_ranged[k]);
     }
+    counted[block] = {points, averaged};
+  });
+  for (const auto& [points, averaged] : counted) {
+    result.points += points;
+    result.averaged_from_samples += averaged;
   }
   if (owned) grid.remove(channel::kE2Deg);  // a sum of elevations; no stage reads it
   result.grid = std::move(grid);
