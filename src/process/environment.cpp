@@ -67,15 +67,22 @@ CellList concat(const std::vector<CellList>& lists) {
   return all;
 }
 
-/// The cells of `cells` (in their order) within `within_m` of `plane`, in parallel blocks.
-CellList cells_near(const Cells& c, const CellList& cells, const Plane& plane, double within_m) {
+/// The cells of `cells` that `keep` accepts, in their order, tested in fixed parallel blocks.
+template <class Keep>
+CellList filter_cells(const CellList& cells, const Keep& keep) {
   const FixedBlocks blocks{cells.size(), kBlock};
-  std::vector<CellList> found(blocks.count());
+  std::vector<CellList> kept(blocks.count());
   for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
-      if (plane.distance(c.point(cells[i])) < within_m) found[b].push_back(cells[i]);
+      if (keep(cells[i])) kept[b].push_back(cells[i]);
   });
-  return concat(found);
+  return concat(kept);
+}
+
+/// The cells of `cells` (in their order) within `within_m` of `plane`.
+CellList cells_near(const Cells& c, const CellList& cells, const Plane& plane, double within_m) {
+  return filter_cells(cells,
+                      [&](std::uint32_t k) { return plane.distance(c.point(k)) < within_m; });
 }
 
 /// The TLS refit of `plane` on its inliers among every candidate, and its inliers: one pass over
@@ -169,7 +176,8 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
           max_norm_m = std::max(max_norm_m, c.point(k).norm());
         }
     } else {
-      std::erase_if(candidates, [&](std::uint32_t k) { return env[k] >= 0 || tried[k]; });
+      candidates =
+          filter_cells(candidates, [&](std::uint32_t k) { return env[k] < 0 && !tried[k]; });
     }
     if (candidates.size() < std::max<std::size_t>(3, min_piece)) break;
     auto pick = [&](std::size_t m) {
