@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -292,6 +293,29 @@ TEST(Preprocess, ThePointsFormGivesTheSamePointsWithOnlyTheirChannels) {
     for (const auto name : {channel::kXM, channel::kYM, channel::kZM, channel::kRangeM})
       ASSERT_EQ(a.get<double>(name)[k], b.get<double>(name)[k]) << name << " at " << k;
     ASSERT_EQ(a.get<float>(channel::kAmplitude)[k], b.get<float>(channel::kAmplitude)[k]) << k;
+  }
+}
+
+// The cells are computed in fixed parallel blocks of tours: one thread or many, the same grid.
+// 26 tours, three blocks.
+TEST(Preprocess, SameGridWithOneThreadOrMany) {
+  std::vector<Sample> s;
+  for (int i = 0; i < 300000; ++i) s.push_back(helix_sample(i, -20.0 + 1.5 * (i / 15000.0)));
+  const PreprocessResult many = preprocess_points(std::vector<Sample>(s), default_rig_profile());
+  PreprocessResult single;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    single = preprocess_points(std::vector<Sample>(s), default_rig_profile());
+  }
+  ASSERT_GE(many.grid.rows(), 25u);
+  EXPECT_EQ(many.points, single.points);
+  EXPECT_EQ(many.averaged_from_samples, single.averaged_from_samples);
+  for (const auto name : {channel::kXM, channel::kYM, channel::kZM, channel::kRangeM}) {
+    const std::span<const double> a = many.grid.get<double>(name),
+                                  b = single.grid.get<double>(name);
+    EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), [](double u, double v) {
+      return u == v || (std::isnan(u) && std::isnan(v));
+    })) << name;
   }
 }
 
