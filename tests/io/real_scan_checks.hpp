@@ -47,6 +47,12 @@ inline Plane fit_plane_ransac(const std::vector<Eigen::Vector3d>& pts, double to
                               int iterations = 400, std::uint32_t seed = 7) {
   Plane best;
   if (pts.size() < 3) return best;
+  // The inlier count (iterations × points) is the hot loop: plain doubles in one array, not Eigen
+  // expressions, which the test files' -O0 under the sanitizers leaves as nested calls (the
+  // stereo table's 400 × 209280 took a minute under ASan). The same sums in the same order.
+  std::vector<double> xyz(3 * pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (int c = 0; c < 3; ++c) xyz[3 * i + static_cast<std::size_t>(c)] = pts[i][c];
   std::mt19937 rng(seed);
   std::uniform_int_distribution<std::size_t> pick(0, pts.size() - 1);
   for (int it = 0; it < iterations; ++it) {
@@ -55,8 +61,10 @@ inline Plane fit_plane_ransac(const std::vector<Eigen::Vector3d>& pts, double to
     if (n.norm() < 1e-9) continue;
     n.normalize();
     const double d = n.dot(a);
+    const double nx = n.x(), ny = n.y(), nz = n.z();
     std::size_t count = 0;
-    for (const auto& p : pts) count += std::abs(n.dot(p) - d) < tol_m;
+    for (const double* p = xyz.data(); p != xyz.data() + xyz.size(); p += 3)
+      count += std::abs(nx * p[0] + ny * p[1] + nz * p[2] - d) < tol_m;
     if (count > best.inliers) best = {n, d, count, 0.0};
   }
   // Least squares on the inliers: the normal is the smallest principal axis.
