@@ -28,7 +28,10 @@ function(helix_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HELIX_SHARED_DATA_DIR="${HELIX_SHARED_DATA_DIR}")
+    HELIX_SHARED_DATA_DIR="${HELIX_SHARED_DATA_DIR}"
+    # 1 under ASan + UBSan: a test may check a long claim on part of its input there, as long as
+    # the Release run checks it at full size (say so at the test).
+    HELIX_TEST_SANITIZED=$<BOOL:${HELIX_SANITIZE}>)
   target_compile_options(${name} PRIVATE ${HELIX_TEST_OPTIONS})
   if(HELIX_PCH_TESTS)
     target_precompile_headers(${name} REUSE_FROM helix_test_pch)

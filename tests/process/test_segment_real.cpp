@@ -58,15 +58,24 @@ void check_kurt3d(const std::string& path, const char* method) {
               path.c_str(), method, r.segments, r.objects.size(), env.size(), env_points, usable);
 }
 
-TEST(SegmentKurt3d, LargestEnvironmentSurfacesArePlanes) {
+// One test per method, so ctest runs them side by side. Each method segments both scans; under
+// the sanitizers (segmentation some 100 times slower) each method segments one of them, the two
+// alternating over the methods, and the Release run checks all ten at full size.
+constexpr const char* kMethods[] = {"constant", "dietmayer", "santos", "lee", "abd"};
+
+class SegmentKurt3d : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(SegmentKurt3d, LargestEnvironmentSurfacesArePlanes) {
   HELIX_REQUIRE_SHARED(s0, "3dtk-kurt3d/scan000.3d");
   HELIX_REQUIRE_SHARED(s1, "3dtk-kurt3d/scan001.3d");  // read in the scanner's frame
-  for (const char* m : {"constant", "dietmayer", "santos", "lee", "abd"}) {
-    SCOPED_TRACE(m);
-    check_kurt3d(s0, m);
-    check_kurt3d(s1, m);
-  }
+  const std::size_t i = GetParam();
+  const char* m = kMethods[i];
+  if (!HELIX_TEST_SANITIZED || i % 2 == 0) check_kurt3d(s0, m);
+  if (!HELIX_TEST_SANITIZED || i % 2 == 1) check_kurt3d(s1, m);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SegmentKurt3d, ::testing::Range<std::size_t>(0, 5),
+                         [](const auto& method) { return std::string(kMethods[method.param]); });
 
 // An organized PCD of a grid: x y z as float32 in the given encoding.
 std::string organized_pcd(const Grid& g, const std::string& data) {
