@@ -21,3 +21,8 @@ helix_library(cli
 add_executable(helixscan main.cpp)
 target_link_libraries(helixscan PRIVATE helix_cli)
 helix_target_warnings(helixscan)
+
+# Every file here parses CLI11 2.1.2 (header-only in Debian, no precompiled mode) and compiles its
+# namespace-scope validators again (about 10 s a file at -O3, most of the library's build): the
+# files are compiled in two unity batches instead, so CLI11 is compiled twice, not 15 times.
+set_target_properties(helix_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

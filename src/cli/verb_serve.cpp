@@ -16,10 +16,10 @@ namespace helix::cli {
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};
+std::atomic<bool> g_serve_interrupted{false};
 
 void on_serve_interrupt(int) {
-  g_interrupted = true;
+  g_serve_interrupted = true;
 }
 
 }  // namespace
@@ -51,13 +51,13 @@ void add_serve_verb(CLI::App& app, VerbResult& result) {
       std::signal(SIGINT, on_serve_interrupt);
       std::signal(SIGTERM, on_serve_interrupt);
       std::thread watcher([&] {
-        while (!g_interrupted) {
+        while (!g_serve_interrupted) {
           std::this_thread::sleep_for(std::chrono::milliseconds(100));
-          if (g_interrupted) server.stop();
+          if (g_serve_interrupted) server.stop();
         }
       });
       server.wait();
-      g_interrupted = true;
+      g_serve_interrupted = true;
       watcher.join();
       server.stop();
       return 0;
