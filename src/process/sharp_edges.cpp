@@ -51,21 +51,32 @@ SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad) {
     }
   });
 
-  // Vertex → triangles (counting sort: compressed rows). Placing triangle t at first[v]++ leaves
-  // first[v] at the start of v + 1's row; one shift back restores it, with no second index array.
-  std::vector<std::uint32_t> first(nv + 1, 0), tris(3 * nt);
+  // Vertex → triangles (counting sort: compressed rows), each entry with the triangle's two other
+  // vertices, so the edge test below reads one contiguous row per vertex instead of fetching
+  // every neighbouring triangle from the mesh (a random access each: most of this stage's time).
+  // Placing at first[v]++ leaves first[v] at the start of v + 1's row; one shift back restores it.
+  struct Around {
+    std::uint32_t triangle;
+    std::array<std::uint32_t, 2> others;
+  };
+  std::vector<std::uint32_t> first(nv + 1, 0);
+  std::vector<Around> around(3 * nt);
   for (const auto& t : mesh.triangles)
     for (const std::uint32_t v : t) ++first[v + 1];
   for (std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
-  for (std::size_t t = 0; t < nt; ++t)
-    for (const std::uint32_t v : mesh.triangles[t])
-      tris[first[v]++] = static_cast<std::uint32_t>(t);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& tri = mesh.triangles[t];
+    const auto id = static_cast<std::uint32_t>(t);
+    around[first[tri[0]]++] = {id, {tri[1], tri[2]}};
+    around[first[tri[1]]++] = {id, {tri[2], tri[0]}};
+    around[first[tri[2]]++] = {id, {tri[0], tri[1]}};
+  }
   for (std::size_t v = nv; v > 0; --v) first[v] = first[v - 1];
   first[0] = 0;
 
-  // Each edge (a, b) of triangle t against every later triangle around a that also holds b; in
-  // fixed blocks of triangles (parallel), joined in block order and sorted, so the result is the
-  // same for any thread count.
+  // Each edge of triangle t against every later triangle around one of its ends that also holds
+  // the other end; in fixed blocks of triangles (parallel), joined in block order and sorted, so
+  // the result is the same for any thread count.
   const auto cos_limit = static_cast<float>(std::cos(angle_rad));
   const std::size_t blocks = (nt + kBlock - 1) / kBlock;
   std::vector<std::vector<std::array<std::uint32_t, 2>>> found(blocks);
@@ -74,17 +85,25 @@ SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad) {
     for (std::size_t t = block * kBlock; t < std::min(nt, (block + 1) * kBlock); ++t) {
       if (normal[t].isZero()) continue;
       const auto& tri = mesh.triangles[t];
-      for (int e = 0; e < 3; ++e) {
-        const std::uint32_t a = tri[static_cast<std::size_t>(e)];
-        const std::uint32_t b = tri[static_cast<std::size_t>((e + 1) % 3)];
-        for (std::uint32_t q = first[a]; q < first[a + 1]; ++q) {
-          const std::uint32_t u = tris[q];
-          if (u <= t || normal[u].isZero()) continue;
-          const auto& other = mesh.triangles[u];
-          if (other[0] != b && other[1] != b && other[2] != b) continue;
-          if (normal[t].dot(normal[u]) < cos_limit)
-            edges.push_back({std::min(a, b), std::max(a, b)});
-        }
+      const std::uint32_t a = tri[0], b = tri[1], c = tri[2];
+      auto test = [&](const Around& other, std::uint32_t p, std::uint32_t q) {
+        const Normal& n = normal[other.triangle];
+        if (!n.isZero() && normal[t].dot(n) < cos_limit)
+          edges.push_back({std::min(p, q), std::max(p, q)});
+      };
+      auto holds = [](const Around& other, std::uint32_t v) {
+        return other.others[0] == v || other.others[1] == v;
+      };
+      // Edges (a, b) and (c, a) in one scan of a's row, (b, c) in b's: two rows, not three.
+      for (std::uint32_t i = first[a]; i < first[a + 1]; ++i) {
+        const Around& other = around[i];
+        if (other.triangle <= t) continue;
+        if (holds(other, b)) test(other, a, b);
+        if (holds(other, c)) test(other, c, a);
+      }
+      for (std::uint32_t i = first[b]; i < first[b + 1]; ++i) {
+        const Around& other = around[i];
+        if (other.triangle > t && holds(other, c)) test(other, b, c);
       }
     }
   });
