@@ -25,7 +25,7 @@ CloudView::CloudView(const Grid& grid, const Mesh* mesh)
                                       : std::span<const std::uint8_t>(),
             grid.has(channel::kSegment) ? grid.get<std::int32_t>(channel::kSegment)
                                         : std::span<const std::int32_t>(),
-            grid.cols() > 0 ? grid.cols() : 1} {
+            static_cast<std::uint32_t>(grid.cols() > 0 ? grid.cols() : 1)} {
   if (grid.size() >= Mesh::kNoCell)
     throw Error::usage("grid", "too large to write (" + std::to_string(grid.size()) + " cells)");
   if (!mesh) {

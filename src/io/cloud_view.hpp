@@ -68,7 +68,7 @@ class CloudView {
     std::span<const float> amp;
     std::span<const std::uint8_t> valid, noisy;
     std::span<const std::int32_t> segment;
-    std::size_t cols = 1;
+    std::uint32_t cols = 1;  // the grid has fewer than 2^32 cells (checked)
   };
   static std::uint8_t round_amplitude(float a) {
     if (!(a > 0.0f)) return 0;  // also NaN
@@ -82,7 +82,7 @@ class CloudView {
             grid_.noisy.empty() ? std::uint8_t{0} : std::uint8_t{grid_.noisy[k] != 0},
             grid_.segment.empty() ? -1 : grid_.segment[k],
             static_cast<std::int32_t>(k / grid_.cols),
-            static_cast<std::int32_t>(k % grid_.cols + 1)};
+            static_cast<std::int32_t>(k % grid_.cols + 1)};  // one 32-bit division for both
   }
 
   const PointCloud* cloud_ = nullptr;
