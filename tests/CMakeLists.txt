@@ -20,6 +20,9 @@ if(HELIX_PCH_TESTS)
     OPTIONS ${HELIX_TEST_OPTIONS})
 endif()
 
+set(HELIX_TEST_TMPDIR "${CMAKE_BINARY_DIR}/test-tmp")
+file(MAKE_DIRECTORY "${HELIX_TEST_TMPDIR}")
+
 function(helix_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -46,7 +49,11 @@ function(helix_test name)
     endif()
   endforeach()
   helix_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
+  # Temporary files under this build folder: two builds' suites on one machine (a clone's CI
+  # beside a work tree) never share a temp file of the same name.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300
+    ENVIRONMENT "TEST_TMPDIR=${HELIX_TEST_TMPDIR}"
+    ENVIRONMENT_MODIFICATION "TMPDIR=set:${HELIX_TEST_TMPDIR}")
 endfunction()
 
 # Test folders mirror src/ layers; each has its own CMakeLists.txt of helix_test() lines.
