@@ -63,13 +63,17 @@ std::vector<double> neighbour_angles_rad(const Grid& grid, const std::vector<std
   const auto r = grid.get<double>(channel::kRangeM);
   const auto x = grid.get<double>(channel::kXM), y = grid.get<double>(channel::kYM),
              z = grid.get<double>(channel::kZM);
+  // The median over at most ~kPairsPerRow evenly spaced pairs of a row (a helix tour has 6152):
+  // the spacing of two tours hardly changes along them, and every pair cost as much as the links.
+  constexpr std::size_t kPairsPerRow = 1024;
+  const std::size_t stride = std::max<std::size_t>(1, cols / kPairsPerRow);
   // Rows are independent: parallel over blocks of rows, each with its own buffer.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows), [&](const auto& range) {
     std::vector<double> sample;
     sample.reserve(cols);
     for (std::size_t row = range.begin(); row < range.end(); ++row) {
       sample.clear();
-      for (std::size_t col = 0; col < cols; ++col) {
+      for (std::size_t col = 0; col < cols; col += stride) {
         const std::size_t a = grid.index(row, col);
         const std::size_t b = vertical ? grid.down(a) : (col + 1 < cols ? a + 1 : Grid::npos);
         if (b == Grid::npos || !usable[a] || !usable[b]) continue;
