@@ -12,10 +12,7 @@ namespace helix::cli {
 /// (bench_process, ns per stage per sample). With mmap off and no trimming, the heap grows to its
 /// peak once and is reused. Peak memory is unchanged in kind (bench_process measures it); the
 /// memory stays with the process until it exits, which is what a one-scan command and the server
-/// (which keeps its last grids anyway) want. The first GiB of the heap (at most a quarter of the
-/// RAM) is advised as transparent huge pages, so a fresh process faults its stages' arrays in by
-/// 2 MiB: `helixscan process` on a 1 M-sample recording took ~190 instead of ~210 ms. No effect
-/// under AddressSanitizer (its own allocator).
+/// (which keeps its last grids anyway) want. No effect under AddressSanitizer (its own allocator).
 void keep_freed_memory_for_reuse();
 
 }  // namespace helix::cli
