@@ -220,7 +220,13 @@ PipelineResult run_pipeline(Grid& grid, const PipelineOptions& o,
   if (o.runs(Stage::triangulate))
     timed(Stage::triangulate, [&] { r.mesh = triangulate(grid, r.resolution, o.triangulate); });
   if (o.runs(Stage::sharp_features))
-    timed(Stage::sharp_features, [&] { mark_sharp_features(*r.mesh, o.sharp_features.angle_rad); });
+    timed(Stage::sharp_features, [&] {
+      // triangulate's mesh, where only grid neighbours share edges (MeshKind::grid) unless one
+      // step spans a whole row.
+      const MeshKind kind =
+          static_cast<std::size_t>(stepsize) < grid.cols() ? MeshKind::grid : MeshKind::general;
+      mark_sharp_features(*r.mesh, o.sharp_features.angle_rad, kind);
+    });
   if (o.runs(Stage::line_fit)) {
     timed(Stage::line_fit, [&] {
       LineFitResult fit = fit_lines(grid, o.line_fit);

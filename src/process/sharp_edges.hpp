@@ -16,14 +16,27 @@ struct SharpFeatures {
   std::vector<std::uint32_t> corners;               ///< sorted vertex indices
 };
 
-/// Compares the normals of every two triangles sharing an edge, in one pass over a vertex →
-/// triangle index (no search). Assumes consistent winding (triangulate's: counter-clockwise seen
-/// from the sensor); degenerate triangles have no normal and make no sharp edge. Throws
-/// Error::usage for an angle outside (0, π) or a triangle index outside the vertices.
-SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad = 0.5);
+/// Which triangles of a mesh may share an edge.
+enum class MeshKind {
+  general,  ///< any two: found through a vertex → triangles index
+  /// Only grid neighbours, as in a mesh triangulate() made with a stepsize below the grid's
+  /// columns: its vertices are numbered in grid order and its triangles come in the order of
+  /// their lowest vertex, and of two triangles sharing an edge one has the edge's lower vertex as
+  /// its lowest. Each triangle then finds its neighbours among the triangles whose lowest vertex
+  /// is one of its own — no index to build. The same features as `general`; a mesh whose
+  /// triangles are not in that order is searched as `general`.
+  grid,
+};
+
+/// Compares the normals of every two triangles sharing an edge. Assumes consistent winding
+/// (triangulate's: counter-clockwise seen from the sensor); degenerate triangles have no normal
+/// and make no sharp edge. Throws Error::usage for an angle outside (0, π) or a triangle index
+/// outside the vertices.
+SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad = 0.5,
+                                  MeshKind kind = MeshKind::general);
 
 /// find_sharp_features stored in mesh.sharp_edges and mesh.corners (written to PLY as the
 /// `edge` and `corner` elements, docs/formats.md).
-void mark_sharp_features(Mesh& mesh, double angle_rad = 0.5);
+void mark_sharp_features(Mesh& mesh, double angle_rad = 0.5, MeshKind kind = MeshKind::general);
 
 }  // namespace helix::process

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -90,6 +91,53 @@ TEST(SharpEdges, FoldedGridMarksOnlyTheFold) {
     for (const auto v : e) EXPECT_LT(std::abs(m.vertices_m[v][2]), 0.15) << "vertex " << v;
   // The crease runs down every row: at least one sharp edge per row pair.
   EXPECT_GE(m.sharp_edges.size(), l.rows - 1);
+}
+
+TEST(SharpEdges, GridMeshesGiveTheSameFeaturesEitherWay) {
+  // A noisy box corner on a helix and on a plain grid, meshed at several stepsizes: the grid
+  // search (neighbours among the triangles of a triangle's own vertices) against the general one.
+  const test::RangeFn room = [](const Eigen::Vector3d& d) {
+    const double a = d.x() > 0 ? 2.0 / d.x() : 1e9, b = d.z() > 0 ? 2.5 / d.z() : 1e9;
+    const double c = d.y() < 0 ? -1.2 / d.y() : 1e9;
+    return std::min({a, b, c});
+  };
+  std::size_t compared = 0;
+  for (const bool helix : {false, true})
+    for (const int stepsize : {1, 2, 3, 7}) {
+      test::Lattice l;
+      l.rows = 30;
+      l.cols = 140;
+      l.helix = helix;
+      l.q1_start_rad = 0.1;
+      l.q2_start_rad = -0.4;
+      l.row_step_rad = 0.025;
+      l.noise_m = 0.004;
+      const Grid g = test::make_grid(l, room);
+      TriangulateOptions o;
+      o.stepsize = stepsize;
+      o.horconst = o.verconst = o.diaconst = 4;
+      const Mesh m = triangulate(g, test::reference_resolutions(g, o.stepsize), o);
+      ASSERT_GT(m.triangle_count(), 100u) << "stepsize " << stepsize;
+      const SharpFeatures general = find_sharp_features(m, 0.3, MeshKind::general);
+      const SharpFeatures grid = find_sharp_features(m, 0.3, MeshKind::grid);
+      EXPECT_FALSE(general.edges.empty());
+      EXPECT_EQ(grid.edges, general.edges) << "helix " << helix << " stepsize " << stepsize;
+      EXPECT_EQ(grid.corners, general.corners) << "helix " << helix << " stepsize " << stepsize;
+      ++compared;
+    }
+  EXPECT_EQ(compared, 8u);
+}
+
+TEST(SharpEdges, GridSearchOfAnUnorderedMeshFallsBackToTheGeneralOne) {
+  // A 90° fold along the edge 2–3 whose two triangles (lowest vertices 1, then 0) are not in the
+  // order of their lowest vertex: the grid search alone would look for the fold among the
+  // triangles whose lowest vertex is 2, and find none.
+  Mesh m;
+  m.vertices_m = {{1, 0, 0.5f}, {0, 1, 0.5f}, {0, 0, 0}, {0, 0, 1}};
+  m.triangles = {{3, 2, 1}, {2, 3, 0}};
+  const SharpFeatures general = find_sharp_features(m, 0.5, MeshKind::general);
+  ASSERT_EQ(general.edges, (std::vector<std::array<std::uint32_t, 2>>{{2, 3}}));
+  EXPECT_EQ(find_sharp_features(m, 0.5, MeshKind::grid).edges, general.edges);
 }
 
 TEST(SharpEdges, WrittenToPlyAsEdgeAndCornerElements) {
