@@ -3,6 +3,8 @@
 // of its inliers that are not thin strips (where the plane merely crosses another surface); once
 // it is environment it claims every inlier, so an object standing on the floor loses only its
 // bottom few centimetres to the floor and becomes its own component.
+#include <tbb/parallel_invoke.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
@@ -73,10 +75,33 @@ CellList filter_cells(const CellList& cells, const Keep& keep) {
   const FixedBlocks blocks{cells.size(), kBlock};
   std::vector<CellList> kept(blocks.count());
   for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    CellList& out = kept[b];
+    out.reserve(end - begin);
     for (std::size_t i = begin; i < end; ++i)
-      if (keep(cells[i])) kept[b].push_back(cells[i]);
+      if (keep(cells[i])) out.push_back(cells[i]);
   });
   return concat(kept);
+}
+
+/// The usable cells in grid order, and the largest |p| among them (which bounds how far a refit
+/// moves any cell's distance to a plane).
+std::pair<CellList, double> usable_cells(const Cells& c) {
+  const FixedBlocks blocks{c.grid.size(), kBlock};
+  std::vector<CellList> kept(blocks.count());
+  std::vector<double> max_norm2(blocks.count(), 0.0);
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    CellList out;
+    double most = 0.0;
+    for (std::size_t k = begin; k < end; ++k)
+      if (c.usable[k]) {
+        out.push_back(static_cast<std::uint32_t>(k));
+        most = std::max(most, c.point(k).squaredNorm());
+      }
+    kept[b] = std::move(out);
+    max_norm2[b] = most;
+  });
+  // √ is monotonic and correctly rounded: √(max |p|²) is exactly the largest |p|.
+  return {concat(kept), std::sqrt(*std::max_element(max_norm2.begin(), max_norm2.end()))};
 }
 
 /// The cells of `cells` (in their order) within `within_m` of `plane`.
@@ -97,12 +122,18 @@ std::pair<Plane, CellList> refit_inliers(const Cells& c, const CellList& candida
   std::vector<PlaneAccumulator> acc(blocks.count());
   std::vector<CellList> band(blocks.count());
   for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    // Local sums and list: the compiler keeps them in registers, not in the shared vectors.
+    PlaneAccumulator sums;
+    CellList near;
+    near.reserve(end - begin);
     for (std::size_t i = begin; i < end; ++i) {
       const Eigen::Vector3d q = c.point(candidates[i]);
       const double d = plane.distance(q);
-      if (d < band_m) band[b].push_back(candidates[i]);
-      if (d < tol) acc[b].add(q);
+      if (d < band_m) near.push_back(candidates[i]);
+      if (d < tol) sums.add(q);
     }
+    acc[b] = sums;
+    band[b] = std::move(near);
   });
   PlaneAccumulator all;
   for (const PlaneAccumulator& a : acc) all.merge(a);
@@ -126,9 +157,10 @@ Eigen::Vector2d robust_extent_m(const std::vector<Eigen::Vector3d>& points) {
   for (const auto& p : points) cov += (p - c) * (p - c).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Eigen::Vector2d extent;
-  std::vector<double> proj(points.size());
-  for (int axis = 0; axis < 2; ++axis) {
+  // The two axes side by side (each a pass and two selections over up to 20 000 points).
+  auto along = [&](int axis) {
     const Eigen::Vector3d u = eig.eigenvectors().col(2 - axis);
+    std::vector<double> proj(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) proj[i] = u.dot(points[i] - c);
     const auto lo = static_cast<std::ptrdiff_t>(points.size() / 100);
     const auto hi = static_cast<std::ptrdiff_t>(points.size() - 1 - points.size() / 100);
@@ -136,7 +168,8 @@ Eigen::Vector2d robust_extent_m(const std::vector<Eigen::Vector3d>& points) {
     const double a = proj[static_cast<std::size_t>(lo)];
     std::nth_element(proj.begin(), proj.begin() + hi, proj.end());
     extent[axis] = proj[static_cast<std::size_t>(hi)] - a;
-  }
+  };
+  tbb::parallel_invoke([&] { along(0); }, [&] { along(1); });
   return extent;
 }
 
@@ -170,11 +203,7 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     // The free cells: built once, then only thinned (in order, so the draws stay the same) — a
     // pass over the whole grid per attempt was a quarter of this stage.
     if (attempt == 0) {
-      for (std::size_t k = 0; k < n; ++k)
-        if (c.usable[k]) {
-          candidates.push_back(static_cast<std::uint32_t>(k));
-          max_norm_m = std::max(max_norm_m, c.point(k).norm());
-        }
+      std::tie(candidates, max_norm_m) = usable_cells(c);
     } else {
       candidates =
           filter_cells(candidates, [&](std::uint32_t k) { return env[k] < 0 && !tried[k]; });
@@ -235,9 +264,6 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     // From here on the passes run over the inliers only, in fixed parallel blocks (the same sums
     // for any thread count, merged in block order).
     const FixedBlocks blocks{inliers.size(), kBlock};
-    for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) inlier[inliers[i]] = 1;
-    });
     InlierParts parts(c, inliers, inlier, uf, part_of, min_piece, tol);
     // Its extent over every kept part: an object before a wall cuts the wall in two.
     const Eigen::Vector2d extent = robust_extent_m(parts.kept_points(kExtentSample));
@@ -250,9 +276,9 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
         // a short arc of floor between two objects is floor too. An object's plane is left alone.
         if (environment)
           env[k] = id;
-        else if (parts.kept(k))
+        else if (parts.kept_at(i))
           tried[k] = 1;  // look elsewhere next time
-        inlier[k] = 0;
+        inlier[k] = 0;   // as InlierParts found it
       }
     });
     parts.clear();

@@ -10,11 +10,15 @@ namespace {
 constexpr std::size_t kBlock = std::size_t{1} << 14;  // inliers per parallel block
 }
 
-InlierParts::InlierParts(const Cells& c, const CellList& inliers,
-                         const std::vector<std::uint8_t>& inlier, UnionFind& uf,
-                         std::vector<std::int32_t>& part_of, std::size_t min_piece, double tol)
+InlierParts::InlierParts(const Cells& c, const CellList& inliers, std::vector<std::uint8_t>& inlier,
+                         UnionFind& uf, std::vector<std::int32_t>& part_of, std::size_t min_piece,
+                         double tol)
     : c_(c), inliers_(inliers), uf_(uf), part_of_(part_of), blocks_{inliers.size(), kBlock} {
   connect(inlier);
+  root_.resize(inliers_.size());
+  for_each_block(blocks_, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) root_[i] = uf_.root(inliers_[i]);
+  });
   find_parts(min_piece);
   sum_parts(tol);
 }
@@ -27,7 +31,7 @@ std::vector<Eigen::Vector3d> InlierParts::kept_points(std::size_t most) const {
   for_each_block(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     std::size_t j = before[b];
     for (std::size_t i = begin; i < end; ++i) {
-      if (!kept(inliers_[i])) continue;
+      if (!kept_at(i)) continue;
       if (j % stride == 0) points[j / stride] = c_.point(inliers_[i]);
       ++j;
     }
@@ -39,12 +43,15 @@ void InlierParts::clear() {
   for (const std::uint32_t root : part_roots_) part_of_[root] = -1;
 }
 
-// Each inlier its own set again, then united over the links. A block's inliers are a range of
-// the grid, so links inside it touch only its own sets (united in parallel); the few links
-// leaving a block are united afterwards, in order.
-void InlierParts::connect(const std::vector<std::uint8_t>& inlier) {
+// Each inlier flagged and its own set again (one pass), then united over the links. A block's
+// inliers are a range of the grid, so links inside it touch only its own sets (united in
+// parallel); the few links leaving a block are united afterwards, in order.
+void InlierParts::connect(std::vector<std::uint8_t>& inlier) {
   for_each_block(blocks_, [&](std::size_t, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) uf_.reset(inliers_[i]);
+    for (std::size_t i = begin; i < end; ++i) {
+      inlier[inliers_[i]] = 1;
+      uf_.reset(inliers_[i]);
+    }
   });
   std::vector<std::vector<std::array<std::uint32_t, 2>>> leaving(blocks_.count());
   const Grid& g = c_.grid;
@@ -79,7 +86,7 @@ void InlierParts::find_parts(std::size_t min_piece) {
     Roots& r = roots[b];
     for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t k = inliers_[i];
-      if (uf_.root(k) != k) continue;
+      if (root_[i] != k) continue;
       const std::uint32_t size = uf_.size_of_root(k);
       if (size > r.largest_size) {
         r.largest = k;
@@ -108,14 +115,15 @@ void InlierParts::sum_parts(double tol) {
   std::vector<SumsById<PlaneAccumulator>> met(blocks_.count());
   std::vector<std::size_t> largest_in(blocks_.count(), 0);
   for_each_block(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    std::size_t in_largest = 0;
     for (std::size_t i = begin; i < end; ++i) {
-      const std::uint32_t k = inliers_[i];
-      const std::uint32_t root = uf_.root(k);
+      const std::uint32_t root = root_[i];
       if (root == largest_)
-        ++largest_in[b];
+        ++in_largest;
       else if (part_of_[root] >= 0)
-        met[b].at(part_of_[root]).add(c_.point(k));
+        met[b].at(part_of_[root]).add(c_.point(inliers_[i]));
     }
+    largest_in[b] = in_largest;
   });
   std::vector<PlaneAccumulator> parts(part_roots_.size());
   for (const auto& block : met)

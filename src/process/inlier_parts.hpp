@@ -20,15 +20,16 @@ using CellList = std::vector<std::uint32_t>;  ///< grid indices, ascending
 /// count.
 class InlierParts {
  public:
-  /// `inliers` ascending; `inlier` flags exactly them. `uf` and `part_of` are the scan-wide
-  /// union-find and part index (all −1), reused across attempts; clear() restores part_of.
-  InlierParts(const Cells& c, const CellList& inliers, const std::vector<std::uint8_t>& inlier,
+  /// `inliers` ascending. Sets `inlier` (all 0) for exactly them: the caller clears it again.
+  /// `uf` and `part_of` are the scan-wide union-find and part index (all −1), reused across
+  /// attempts; clear() restores part_of.
+  InlierParts(const Cells& c, const CellList& inliers, std::vector<std::uint8_t>& inlier,
               UnionFind& uf, std::vector<std::int32_t>& part_of, std::size_t min_piece, double tol);
 
   std::uint32_t largest_size() const { return largest_size_; }
-  /// Whether inlier k lies in a part that counts.
-  bool kept(std::uint32_t k) const {
-    const std::uint32_t root = uf_.root(k);
+  /// Whether the i-th inlier lies in a part that counts.
+  bool kept_at(std::size_t i) const {
+    const std::uint32_t root = root_[i];
     return root == largest_ ||
            (part_of_[root] >= 0 && part_kept_[static_cast<std::size_t>(part_of_[root])]);
   }
@@ -38,7 +39,7 @@ class InlierParts {
   void clear();
 
  private:
-  void connect(const std::vector<std::uint8_t>& inlier);
+  void connect(std::vector<std::uint8_t>& inlier);
   void find_parts(std::size_t min_piece);
   void sum_parts(double tol);
 
@@ -47,6 +48,7 @@ class InlierParts {
   UnionFind& uf_;
   std::vector<std::int32_t>& part_of_;
   FixedBlocks blocks_;
+  CellList root_;  // each inlier's root, once uniting is done: one hop, not a path, per look-up
   std::uint32_t largest_ = 0, largest_size_ = 0;
   CellList part_roots_;
   std::vector<std::uint8_t> part_kept_;

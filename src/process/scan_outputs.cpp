@@ -1,8 +1,8 @@
 #include "process/scan_outputs.hpp"
 
+#include "io/cloud_view.hpp"
 #include "io/cloud_writer.hpp"
 #include "io/ply_writer.hpp"
-#include "io/cloud_view.hpp"
 
 namespace helix::process {
 

@@ -1,7 +1,5 @@
 #include "process/triangulate.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -228,22 +226,27 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
   // pages dominate the cost otherwise), and the same mesh for any thread count.
   const RowMesher mesher(grid, in, factors, static_cast<std::size_t>(options.stepsize),
                          options.min_edge_angle_deg * std::numbers::pi / 180);
-  const std::size_t rows = grid.rows() - 1, cols = grid.cols(),
-                    s = static_cast<std::size_t>(options.stepsize);
-  const std::size_t block_rows =
-      std::max<std::size_t>(1, (1u << 16) / std::max<std::size_t>(1, cols));
-  const std::size_t blocks = (rows + block_rows - 1) / block_rows;
-  auto block_end = [&](std::size_t b) { return std::min(rows, (b + 1) * block_rows); };
+  const std::size_t cols = grid.cols(), s = static_cast<std::size_t>(options.stepsize);
+  // Rows of quads (the last grid row has none); at least 2 rows a block, for the marking below.
+  FixedBlocks row_blocks = FixedBlocks::of_rows(grid.rows() - 1, cols);
+  row_blocks.block = std::max<std::size_t>(2, row_blocks.block);
   std::vector<std::uint8_t> code(grid.size(), 0);
-  std::vector<std::size_t> offset(blocks + 1, 0);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    offset[b + 1] = mesher.decide(b * block_rows, block_end(b), code.data());
+  std::vector<std::size_t> offset(row_blocks.count() + 1, 0);
+  for_each_block(row_blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    offset[b + 1] = mesher.decide(begin, end, code.data());
   });
-  for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
+  for (std::size_t b = 0; b < row_blocks.count(); ++b) offset[b + 1] += offset[b];
 
-  // Vertices: only the cells a triangle uses, in grid order.
-  for (std::size_t i = 0; i < rows; ++i)
-    for (std::size_t j = 0; j < cols; j += s) mesher.mark(i, j, code.data());
+  // Vertices: only the cells a triangle uses, in grid order. A block's quads mark cells of its
+  // own rows and of the two after it (the seam's neighbour is the next row's first cell, and
+  // the cell below that), so the even blocks mark in parallel, then the odd ones: no two blocks
+  // of one round touch a row in common (setting a bit twice is the same as once).
+  for (const std::size_t parity : {std::size_t{0}, std::size_t{1}})
+    for_each_block(row_blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      if (b % 2 != parity) return;
+      for (std::size_t i = begin; i < end; ++i)
+        for (std::size_t j = 0; j < cols; j += s) mesher.mark(i, j, code.data());
+    });
   // Numbered in fixed blocks of cells (parallel): each block's count, then its vertices from its
   // offset on — the same numbering as one pass in grid order.
   const FixedBlocks cell_blocks{grid.size(), std::size_t{1} << 16};
@@ -269,10 +272,9 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
     }
   });
 
-  mesh.triangles.resize(offset[blocks]);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    mesher.write(b * block_rows, block_end(b), code.data(), vertex_of.data(),
-                 mesh.triangles.data() + offset[b]);
+  mesh.triangles.resize(offset.back());
+  for_each_block(row_blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    mesher.write(begin, end, code.data(), vertex_of.data(), mesh.triangles.data() + offset[b]);
   });
   return mesh;
 }

@@ -2,16 +2,25 @@
 /// Disjoint sets over grid indices (path halving, union by size): connected components over an
 /// organized grid need no neighbour search, only the links between neighbouring cells.
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 namespace helix::process {
 
 class UnionFind {
  public:
-  explicit UnionFind(std::size_t n) : parent_(n), size_(n, 1) {
-    std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+  /// n singletons, set up in parallel: a scan-sized union-find is 8 bytes a cell to write.
+  explicit UnionFind(std::size_t n) : parent_(n), size_(n) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::size_t{1} << 16),
+                      [&](const tbb::blocked_range<std::size_t>& cells) {
+                        for (std::size_t k = cells.begin(); k < cells.end(); ++k) {
+                          parent_[k] = static_cast<std::uint32_t>(k);
+                          size_[k] = 1;
+                        }
+                      });
   }
   std::uint32_t find(std::uint32_t a) {
     while (parent_[a] != a) {
