@@ -94,6 +94,11 @@ constexpr std::uint8_t kUpper = 1;  ///< (i,j)–(i,j+s)–(i+1,j+s) is made
 constexpr std::uint8_t kLower = 2;  ///< (i,j)–(i+1,j+s)–(i+1,j) is made
 constexpr std::uint8_t kUsed = 4;   ///< the cell is a vertex
 
+// Per sampled cell, whether its edge along the row (to kr) and down the column (to kd) are
+// short enough: each is a side of two quads' triangles, so it is tested once, not twice.
+constexpr std::uint8_t kEdgeRight = 1;
+constexpr std::uint8_t kEdgeDown = 2;
+
 /// The cells of one grid cell's two triangles.
 struct Quad {
   std::size_t k, kr, kd, kdr;
@@ -113,13 +118,30 @@ class RowMesher {
         size_(g.size()),
         sin2_min_(std::sin(min_edge_angle_rad) * std::sin(min_edge_angle_rad)) {}
 
+  /// Pass 0: kEdgeRight/kEdgeDown of every sampled cell of rows [row_begin, row_end) (any rows,
+  /// the last one too) into `short_edges`.
+  void test_edges(std::size_t row_begin, std::size_t row_end, std::uint8_t* short_edges) const {
+    const std::size_t rows = g_.rows();
+    for (std::size_t i = row_begin; i < row_end; ++i)
+      for (std::size_t j = 0; j < cols_; j += s_) {
+        const Quad q = quad(i, j);
+        std::uint8_t e = 0;
+        if (usable(q.k)) {
+          if (q.kr != npos && usable(q.kr) && edge(q.k, q.kr, f_[i].h)) e |= kEdgeRight;
+          if (i + 1 < rows && usable(q.kd) && edge(q.k, q.kd, f_[i].v)) e |= kEdgeDown;
+        }
+        short_edges[q.k] = e;
+      }
+  }
+
   /// Pass 1: kUpper/kLower of every sampled cell of rows [row_begin, row_end) into `code`;
   /// returns the number of triangles.
-  std::size_t decide(std::size_t row_begin, std::size_t row_end, std::uint8_t* code) const {
+  std::size_t decide(std::size_t row_begin, std::size_t row_end, const std::uint8_t* short_edges,
+                     std::uint8_t* code) const {
     std::size_t n = 0;
     for (std::size_t i = row_begin; i < row_end; ++i)
       for (std::size_t j = 0; j < cols_; j += s_) {
-        const std::uint8_t c = decide(quad(i, j), i);
+        const std::uint8_t c = decide(quad(i, j), i, short_edges);
         code[i * cols_ + j] = c;
         n += (c & kUpper) + (c >> 1);
       }
@@ -180,11 +202,16 @@ class RowMesher {
     return cx * cx + cy * cy + cz * cz >= sin2_min_ * d2 * (mx * mx + my * my + mz * mz);
   }
 
-  std::uint8_t decide(const Quad& q, std::size_t i) const {
+  // Upper: the edges k–kr (k's along the row), kr–kdr (kr's down its column: kdr = kr + cols);
+  // lower: k–kd (k's down), kd–kdr (kd's along its row: across the seam too, kd's right
+  // neighbour is kdr). Their factors are those of the edge's own first row, as in pass 0.
+  std::uint8_t decide(const Quad& q, std::size_t i, const std::uint8_t* short_edges) const {
     if (q.kdr == npos || !usable(q.k) || !usable(q.kdr) || !edge(q.k, q.kdr, f_[i].d)) return 0;
     std::uint8_t c = 0;  // the diagonal is shared by both triangles
-    if (usable(q.kr) && edge(q.k, q.kr, f_[i].h) && edge(q.kr, q.kdr, f_[q.row_r].v)) c |= kUpper;
-    if (usable(q.kd) && edge(q.k, q.kd, f_[i].v) && edge(q.kd, q.kdr, f_[i + 1].h)) c |= kLower;
+    if (usable(q.kr) && (short_edges[q.k] & kEdgeRight) && (short_edges[q.kr] & kEdgeDown))
+      c |= kUpper;
+    if (usable(q.kd) && (short_edges[q.k] & kEdgeDown) && (short_edges[q.kd] & kEdgeRight))
+      c |= kLower;
     return c;
   }
 
@@ -230,10 +257,15 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
   // Rows of quads (the last grid row has none); at least 2 rows a block, for the marking below.
   FixedBlocks row_blocks = FixedBlocks::of_rows(grid.rows() - 1, cols);
   row_blocks.block = std::max<std::size_t>(2, row_blocks.block);
+  std::vector<std::uint8_t> short_edges(grid.size(), 0);
+  for_each_block(FixedBlocks::of_rows(grid.rows(), cols),
+                 [&](std::size_t, std::size_t begin, std::size_t end) {
+                   mesher.test_edges(begin, end, short_edges.data());
+                 });
   std::vector<std::uint8_t> code(grid.size(), 0);
   std::vector<std::size_t> offset(row_blocks.count() + 1, 0);
   for_each_block(row_blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    offset[b + 1] = mesher.decide(begin, end, code.data());
+    offset[b + 1] = mesher.decide(begin, end, short_edges.data(), code.data());
   });
   for (std::size_t b = 0; b < row_blocks.count(); ++b) offset[b + 1] += offset[b];
 
