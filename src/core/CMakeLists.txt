@@ -6,4 +6,5 @@ helix_library(core
     acquisition_params.cpp
     grid.cpp
   PUBLIC_DEPS nlohmann_json::nlohmann_json
+  PRIVATE_DEPS TBB::tbb
 )

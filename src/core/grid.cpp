@@ -1,10 +1,27 @@
 #include "core/grid.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 namespace helix {
 
-Grid::Grid(std::size_t rows, std::size_t cols, bool helix) : rows_(rows), cols_(cols), helix_(helix) {}
+template <class T>
+void fill_parallel(std::span<T> values, T value) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), std::size_t{1} << 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::fill(values.begin() + static_cast<std::ptrdiff_t>(r.begin()),
+                                values.begin() + static_cast<std::ptrdiff_t>(r.end()), value);
+                    });
+}
+template void fill_parallel<double>(std::span<double>, double);
+template void fill_parallel<float>(std::span<float>, float);
+template void fill_parallel<std::uint8_t>(std::span<std::uint8_t>, std::uint8_t);
+template void fill_parallel<std::int32_t>(std::span<std::int32_t>, std::int32_t);
+
+Grid::Grid(std::size_t rows, std::size_t cols, bool helix)
+    : rows_(rows), cols_(cols), helix_(helix) {}
 
 const Grid::Channel* Grid::find_channel(std::string_view name) const {
   for (const auto& c : channels_)

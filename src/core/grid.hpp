@@ -105,9 +105,15 @@ class Grid {
 
 // ---- templates -----------------------------------------------------------------------------
 
+/// Every element of `values` set to `value`, in parallel blocks (first touch of a fresh buffer:
+/// its page faults and zeroing by the kernel are spread over the cores too).
+template <class T>
+void fill_parallel(std::span<T> values, T value);
+
 template <class T>
 std::span<T> Grid::add(std::string_view name, T fill) {
-  LargeVector<T> values(size(), fill);
+  LargeVector<T> values(size());  // default-initialised (LargeAllocator), filled below
+  fill_parallel<T>(values, fill);
   if (Channel* c = find_channel(name)) {
     c->data = std::move(values);
     return std::get<LargeVector<T>>(c->data);

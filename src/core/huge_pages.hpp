@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace helix {
@@ -54,6 +56,18 @@ struct LargeAllocator {
     if (!p) throw std::bad_alloc();
     advise_huge_pages(p, rounded);
     return static_cast<T*>(p);
+  }
+
+  /// What a vector makes without a value (LargeVector<T>(n), resize(n)) is default-initialised:
+  /// plain numbers are left as they are, for the first user to fill (in parallel, or by its
+  /// decoding) instead of zeroing every byte first.
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    std::construct_at(p, std::forward<Args>(args)...);
   }
 
   void deallocate(T* p, std::size_t n) noexcept {
