@@ -1,5 +1,6 @@
 #include "process/preprocess.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -37,6 +38,57 @@ bool has_range(const Sample& s) {
   return s.range_m > 0.0 && (s.status & kNoRangeStatus) == 0;
 }
 
+/// Pass 1 (Eq. 3.20) in fixed parallel blocks of the stream: each block's counter starts from the
+/// last checked sample before it, so the pair across the boundary is its first; the blocks'
+/// counts merge in stream order — the report of one counter over the whole stream.
+JumpReport count_jumps(std::span<const Sample> samples, std::uint32_t counts,
+                       std::size_t max_positions) {
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  const FixedBlocks blocks{samples.size(), std::size_t{1} << 16};
+  std::vector<std::size_t> last_checked(blocks.count(), kNone);
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    for (std::size_t i = end; i > begin; --i)
+      if (placeable(samples[i - 1], counts)) {
+        last_checked[b] = i - 1;
+        break;
+      }
+  });
+  std::vector<std::size_t> seed(blocks.count(), kNone);
+  for (std::size_t b = 1; b < blocks.count(); ++b)
+    seed[b] = last_checked[b - 1] != kNone ? last_checked[b - 1] : seed[b - 1];
+
+  struct Part {
+    JumpReport report;
+    bool checked = false;
+  };
+  std::vector<Part> parts(blocks.count());
+  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    JumpCounter counter(counts, max_positions);
+    const bool seeded = seed[b] != kNone;
+    if (seeded) counter.add(samples[seed[b]]);
+    counter.add(samples.subspan(begin, end - begin));
+    parts[b] = {counter.report(), counter.checked() > (seeded ? 1u : 0u)};
+    // Stream indices: the counter numbered the seed 0 and the block's samples from 1.
+    for (std::uint64_t& at : parts[b].report.positions) at += begin - (seeded ? 1 : 0);
+    // A seeded counter's first tour is the seed's: only its wraps are the block's.
+    if (seeded) --parts[b].report.tours;
+  });
+  JumpReport all;
+  bool any = false;
+  for (const Part& part : parts) {
+    const JumpReport& r = part.report;
+    all.jumps += r.jumps;
+    all.max_jump_counts = std::max(all.max_jump_counts, r.max_jump_counts);
+    for (const std::uint64_t at : r.positions)
+      if (all.positions.size() < max_positions) all.positions.push_back(at);
+    // Unseeded, a block's tours count its first (1 + wraps); seeded, only its wraps.
+    all.tours += r.tours;
+    any = any || part.checked;
+  }
+  if (!any) all.tours = 0;
+  return all;
+}
+
 /// The three passes. Without `owned`, every channel is made; with it (the lean form), the samples
 /// it holds are freed after pass 2 and only the points' channels are made.
 PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& rig,
@@ -48,9 +100,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
   PreprocessResult result;
   result.input_samples = samples.size();
   // Pass 1 (Eq. 3.20): jumps and the number of tours, which sizes the grid.
-  JumpCounter jumps(counts, static_cast<std::size_t>(options.max_reported_jumps));
-  jumps.add(samples);
-  result.jumps = jumps.report();
+  result.jumps = count_jumps(samples, counts, static_cast<std::size_t>(options.max_reported_jumps));
 
   Grid grid(result.jumps.tours, counts, /*helix=*/true);
   grid.set_col_step_rad(2.0 * std::numbers::pi / counts);  // Eq. 3.26

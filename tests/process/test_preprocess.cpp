@@ -319,6 +319,33 @@ TEST(Preprocess, SameGridWithOneThreadOrMany) {
   }
 }
 
+TEST(Preprocess, JumpsCountedInBlocksAsOneCounterCountsThem) {
+  // 400 000 samples (several of the parallel count's blocks) with skipped counts here and there,
+  // a stretch of unknown encoder positions longer than a block, RawE1 outside 1..N, and jumps
+  // right at block boundaries: the report equals one JumpCounter over the stream.
+  std::vector<Sample> s;
+  std::uint32_t skip = 0;
+  for (int i = 0; i < 400000; ++i) {
+    Sample x = helix_sample(i, 10.0);
+    if (i % 9973 == 0 || i == 65536 || i == 3 * 65536) skip += 7;  // counts skipped from here
+    x.raw_e1 = (x.raw_e1 - 1 + skip) % 6152 + 1;
+    if (i > 100000 && i < 250000) x.status |= sample_status::kEncoderUnknown;
+    if (i % 50021 == 17) x.raw_e1 = 7000;  // outside 1..6152
+    s.push_back(x);
+  }
+  PreprocessOptions o;
+  o.max_reported_jumps = 12;
+  const PreprocessResult r = preprocess_points(std::vector<Sample>(s), default_rig_profile(), o);
+  JumpCounter one(6152, 12);
+  one.add(s);
+  EXPECT_GT(one.jumps(), 20u);
+  EXPECT_EQ(r.jumps.jumps, one.jumps());
+  EXPECT_EQ(r.jumps.max_jump_counts, one.largest_jump_counts());
+  EXPECT_EQ(r.jumps.positions, one.report().positions);
+  EXPECT_EQ(r.jumps.tours, one.tours());
+  EXPECT_EQ(r.grid.rows(), one.tours());
+}
+
 TEST(Preprocess, EmptyInputGivesAnEmptyGrid) {
   const auto r = preprocess({}, default_rig_profile());
   EXPECT_EQ(r.grid.rows(), 0u);
