@@ -216,13 +216,33 @@ void mixed_pixel_flags(const Grid& grid, const NoiseOptions& o, std::span<std::u
   const JumpTest col_jump{sin2(o.min_angle_vertical_deg), jump2, sigmas2, &noise};
   const std::size_t rows = grid.rows(), cols = grid.cols(), n = grid.size();
 
-  // Along the rows; on a helix they are one sequence across the tour seams (SPEC §3.5).
+  // Along the rows; on a helix they are one sequence across the tour seams (SPEC §3.5). That
+  // sequence is cut where a run restarts anyway, at an invalid cell (the first of each fixed
+  // block that has one), and the pieces are tested in parallel: each flags only its own cells,
+  // as one pass over the whole sequence would.
   const auto max_run = static_cast<std::size_t>(o.max_run_cells);
   if (grid.is_helix()) {
-    row_runs(c, row_jump, max_run, 0, n, flags);
+    const FixedBlocks cells{n, std::size_t{1} << 16};
+    std::vector<std::size_t> first_invalid(cells.count(), Grid::npos);
+    for_each_block(cells, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        if (!c.valid[k]) {
+          first_invalid[b] = k;
+          break;
+        }
+    });
+    std::vector<std::size_t> cuts = {0};
+    for (std::size_t b = 1; b < cells.count(); ++b)
+      if (first_invalid[b] != Grid::npos) cuts.push_back(first_invalid[b]);
+    cuts.push_back(n);
+    for_each_block(FixedBlocks{cuts.size() - 1, 1},
+                   [&](std::size_t piece, std::size_t, std::size_t) {
+                     row_runs(c, row_jump, max_run, cuts[piece], cuts[piece + 1], flags);
+                   });
   } else {
-    for (std::size_t i = 0; i < rows; ++i)
+    for_each_block(FixedBlocks{rows, 1}, [&](std::size_t i, std::size_t, std::size_t) {
       row_runs(c, row_jump, max_run, i * cols, (i + 1) * cols, flags);
+    });
   }
 
   // Between the rows, in fixed parallel blocks of rows (each flags only its own rows).

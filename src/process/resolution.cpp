@@ -1,5 +1,7 @@
 #include "process/resolution.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -62,7 +64,8 @@ std::vector<TourResolution> tour_resolutions(const Grid& grid, int stepsize) {
   const double alpha = static_cast<double>(stepsize) * grid.col_step_rad();  // Eq. 3.26 × s
 
   std::vector<TourResolution> out(grid.rows());
-  for (std::size_t i = 0; i < grid.rows(); ++i) {
+  // Each tour on its own: the rows in parallel.
+  tbb::parallel_for(std::size_t{0}, grid.rows(), [&](std::size_t i) {
     TourResolution& t = out[i];
     t.tour = static_cast<int>(i);
     // Eq. 3.25, divided by the valid count rather than 6152 so that holes do not shrink it.
@@ -81,7 +84,7 @@ std::vector<TourResolution> tour_resolutions(const Grid& grid, int stepsize) {
     if (grid.rows() > 1)
       t.vertical_m = mean_row_distance(grid, p, valid, i, i + 1 < grid.rows() ? i + 1 : i - 1);
     t.diagonal_m = std::hypot(t.horizontal_m, t.vertical_m);  // Eq. 3.29
-  }
+  });
   return out;
 }
 
