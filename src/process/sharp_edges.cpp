@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -202,7 +203,8 @@ SharpFeatures find_sharp_features(const Mesh& mesh, double angle_rad, MeshKind k
   if (!found) found = general_edges(mesh, blocks, test);
   SharpFeatures f;
   for (const auto& edges : *found) f.edges.insert(f.edges.end(), edges.begin(), edges.end());
-  std::sort(f.edges.begin(), f.edges.end());
+  // Equal pairs are indistinguishable: any sort gives these bytes.
+  tbb::parallel_sort(f.edges.begin(), f.edges.end());
   f.edges.erase(std::unique(f.edges.begin(), f.edges.end()), f.edges.end());
 
   std::vector<std::uint8_t> degree(nv, 0);
