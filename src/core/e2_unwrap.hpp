@@ -10,6 +10,12 @@ namespace helix {
 /// 180°. The mirror turns ~1.5 °/s, so a larger step between two samples can only be the wrap.
 class E2Unwrapper {
  public:
+  E2Unwrapper() = default;
+  /// Resumes a stream whose unwrapping has so far added `turns_deg` (a multiple of 360) and
+  /// whose last continuous value was `previous_deg`.
+  E2Unwrapper(double turns_deg, double previous_deg)
+      : turns_deg_(turns_deg), previous_deg_(previous_deg), started_(true) {}
+
   /// The next E2 (degrees, any turn) → the continuous value (the first one is kept as it is).
   double operator()(double e2_deg) {
     double v = e2_deg + turns_deg_;
@@ -26,6 +32,8 @@ class E2Unwrapper {
     previous_deg_ = v;
     return v;
   }
+  /// The whole turns added so far (a multiple of 360).
+  double turns_deg() const { return turns_deg_; }
 
  private:
   double turns_deg_ = 0.0;  // a multiple of 360

@@ -1,6 +1,7 @@
 helix_library(process
   SOURCES
     preprocess.cpp
+    sample_stream.cpp
     report.cpp
     resolution.cpp
     noise.cpp

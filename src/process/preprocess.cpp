@@ -10,6 +10,7 @@
 #include "core/beam_geometry.hpp"
 #include "core/e2_unwrap.hpp"
 #include "process/fixed_blocks.hpp"
+#include "process/sample_stream.hpp"
 #include "process/slow_angle_trig.hpp"
 
 namespace helix::process {
@@ -27,67 +28,9 @@ const ParamTable<PreprocessOptions>& PreprocessOptions::params() {
 
 namespace {
 
-constexpr std::uint16_t kNoRangeStatus = sample_status::kRangeFiltered | sample_status::kWeakSignal;
-
-bool placeable(const Sample& s, std::uint32_t counts_per_rev) {
-  return s.raw_e1 >= 1 && s.raw_e1 <= counts_per_rev &&
-         (s.status & sample_status::kEncoderUnknown) == 0;
-}
-
-bool has_range(const Sample& s) {
-  return s.range_m > 0.0 && (s.status & kNoRangeStatus) == 0;
-}
-
-/// Pass 1 (Eq. 3.20) in fixed parallel blocks of the stream: each block's counter starts from the
-/// last checked sample before it, so the pair across the boundary is its first; the blocks'
-/// counts merge in stream order — the report of one counter over the whole stream.
-JumpReport count_jumps(std::span<const Sample> samples, std::uint32_t counts,
-                       std::size_t max_positions) {
-  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  const FixedBlocks blocks{samples.size(), std::size_t{1} << 16};
-  std::vector<std::size_t> last_checked(blocks.count(), kNone);
-  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    for (std::size_t i = end; i > begin; --i)
-      if (placeable(samples[i - 1], counts)) {
-        last_checked[b] = i - 1;
-        break;
-      }
-  });
-  std::vector<std::size_t> seed(blocks.count(), kNone);
-  for (std::size_t b = 1; b < blocks.count(); ++b)
-    seed[b] = last_checked[b - 1] != kNone ? last_checked[b - 1] : seed[b - 1];
-
-  struct Part {
-    JumpReport report;
-    bool checked = false;
-  };
-  std::vector<Part> parts(blocks.count());
-  for_each_block(blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    JumpCounter counter(counts, max_positions);
-    const bool seeded = seed[b] != kNone;
-    if (seeded) counter.add(samples[seed[b]]);
-    counter.add(samples.subspan(begin, end - begin));
-    parts[b] = {counter.report(), counter.checked() > (seeded ? 1u : 0u)};
-    // Stream indices: the counter numbered the seed 0 and the block's samples from 1.
-    for (std::uint64_t& at : parts[b].report.positions) at += begin - (seeded ? 1 : 0);
-    // A seeded counter's first tour is the seed's: only its wraps are the block's.
-    if (seeded) --parts[b].report.tours;
-  });
-  JumpReport all;
-  bool any = false;
-  for (const Part& part : parts) {
-    const JumpReport& r = part.report;
-    all.jumps += r.jumps;
-    all.max_jump_counts = std::max(all.max_jump_counts, r.max_jump_counts);
-    for (const std::uint64_t at : r.positions)
-      if (all.positions.size() < max_positions) all.positions.push_back(at);
-    // Unseeded, a block's tours count its first (1 + wraps); seeded, only its wraps.
-    all.tours += r.tours;
-    any = any || part.checked;
-  }
-  if (!any) all.tours = 0;
-  return all;
-}
+using detail::has_range;
+using detail::kNoSample;
+using detail::placeable;
 
 /// The three passes. Without `owned`, every channel is made; with it (the lean form), the samples
 /// it holds are freed after pass 2 and only the points' channels are made.
@@ -99,8 +42,12 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
 
   PreprocessResult result;
   result.input_samples = samples.size();
-  // Pass 1 (Eq. 3.20): jumps and the number of tours, which sizes the grid.
-  result.jumps = count_jumps(samples, counts, static_cast<std::size_t>(options.max_reported_jumps));
+  // Pass 1 (Eq. 3.20): jumps and the number of tours, which sizes the grid; over blocks of the
+  // stream that no cell's samples straddle, in parallel (sample_stream.hpp).
+  const detail::StreamBlocks stream = detail::cut_stream(samples, counts);
+  const detail::StreamScan scan = detail::scan_stream(
+      samples, stream, counts, static_cast<std::size_t>(options.max_reported_jumps));
+  result.jumps = scan.jumps;
 
   Grid grid(result.jumps.tours, counts, /*helix=*/true);
   grid.set_col_step_rad(2.0 * std::numbers::pi / counts);  // Eq. 3.26
@@ -114,37 +61,76 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
   // whose ranges made it; allocated only if such samples occur (and only for the e2 channel of
   // cells without a point, which the lean form does not keep).
   LargeVector<double> e2_unranged;
+  if (scan.any_without_range && !owned) e2_unranged.assign(grid.size(), 0.0);
 
   // Pass 2 (Table 3.3 → 3.4): consecutive samples with the same RawE1 fall into the same cell and
   // are averaged there. A skipped count leaves its cell empty — a hole, never a shift.
   // E2 wraps 359.99° → 0° where the mirror passes its index (mid-scan), so it is unwrapped along
-  // the stream first: a cell of 359.9° and 0.1° averages to 0°, not 180°.
-  std::size_t tour = 0;
-  std::uint32_t previous = 0;
-  bool started = false;
-  E2Unwrapper unwrap_e2;
-  for (const Sample& s : samples) {
-    if (!placeable(s, counts)) {
-      ++result.unplaced_samples;
-      continue;
+  // the stream first: a cell of 359.9° and 0.1° averages to 0°, not 180°. Each block of the stream
+  // starts from its seed's RawE1, tour and unwrap — the state one pass would carry there — so the
+  // blocks sum their own cells in parallel, each cell's samples in stream order.
+  struct Counted {
+    std::uint64_t unplaced = 0, no_range = 0;
+    double turns_deg = 0.0;  // the unwrap's at the block's end
+  };
+  auto sum_into_cells = [&](std::size_t begin, std::size_t end, std::size_t tour,
+                            std::uint32_t previous, bool started, E2Unwrapper unwrap_e2) {
+    Counted c;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Sample& s = samples[i];
+      if (!placeable(s, counts)) {
+        ++c.unplaced;
+        continue;
+      }
+      if (started && s.raw_e1 < previous) ++tour;  // a new tour starts where RawE1 wraps
+      started = true;
+      previous = s.raw_e1;
+      const double e2_deg = unwrap_e2(s.e2_deg);
+      const std::size_t k = tour * counts + (s.raw_e1 - 1);
+      if (!owned) ++n_samples[k];
+      if (has_range(s)) {
+        range[k] += s.range_m;
+        e2[k] += e2_deg;
+        amplitude[k] += static_cast<float>(s.amplitude);
+        ++n_ranged[k];
+      } else {
+        ++c.no_range;
+        if (!owned) e2_unranged[k] += e2_deg;
+      }
     }
-    if (started && s.raw_e1 < previous) ++tour;  // a new tour starts where RawE1 wraps
-    started = true;
-    previous = s.raw_e1;
-    const double e2_deg = unwrap_e2(s.e2_deg);
-    const std::size_t k = tour * counts + (s.raw_e1 - 1);
-    if (!owned) ++n_samples[k];
-    if (has_range(s)) {
-      range[k] += s.range_m;
-      e2[k] += e2_deg;
-      amplitude[k] += static_cast<float>(s.amplitude);
-      ++n_ranged[k];
-    } else {
-      ++result.no_range_samples;
-      if (owned) continue;
-      if (e2_unranged.empty()) e2_unranged.assign(grid.size(), 0.0);
-      e2_unranged[k] += e2_deg;
-    }
+    c.turns_deg = unwrap_e2.turns_deg();
+    return c;
+  };
+  std::vector<Counted> counted_in(stream.count());
+  bool blockwise = scan.unwrap_blockwise;
+  if (blockwise) {
+    for_each_block(FixedBlocks{stream.count(), 1}, [&](std::size_t b, std::size_t, std::size_t) {
+      const std::size_t seed = stream.seed[b];
+      const double turns = scan.turns_before_deg[b];
+      counted_in[b] =
+          seed == kNoSample
+              ? sum_into_cells(stream.begin[b], stream.end_of(b), 0, 0, false, E2Unwrapper())
+              : sum_into_cells(stream.begin[b], stream.end_of(b), scan.seed_tour[b],
+                               samples[seed].raw_e1, true,
+                               E2Unwrapper(turns, samples[seed].e2_deg + turns));
+    });
+    // Each block must end on the turns the next one started from (the margin of scan_stream
+    // makes this certain; one pass is the fallback).
+    for (std::size_t b = 0; b + 1 < stream.count(); ++b)
+      blockwise = blockwise && counted_in[b].turns_deg == scan.turns_before_deg[b + 1];
+  }
+  if (!blockwise) {
+    for (const auto channel_sums : {range, e2})
+      std::fill(channel_sums.begin(), channel_sums.end(), 0.0);
+    std::fill(amplitude.begin(), amplitude.end(), 0.0f);
+    std::fill(n_samples.begin(), n_samples.end(), 0);
+    std::fill(n_ranged.begin(), n_ranged.end(), 0);
+    std::fill(e2_unranged.begin(), e2_unranged.end(), 0.0);
+    counted_in.assign(1, sum_into_cells(0, samples.size(), 0, 0, false, E2Unwrapper()));
+  }
+  for (const Counted& c : counted_in) {
+    result.unplaced_samples += c.unplaced;
+    result.no_range_samples += c.no_range;
   }
   if (owned) {
     // Summed into cells: the samples (40 bytes each) go before the coordinates are allocated.

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/e2_unwrap.hpp"
 #include "process/preprocess.hpp"
 
 namespace helix::process {
@@ -344,6 +345,70 @@ TEST(Preprocess, JumpsCountedInBlocksAsOneCounterCountsThem) {
   EXPECT_EQ(r.jumps.positions, one.report().positions);
   EXPECT_EQ(r.jumps.tours, one.tours());
   EXPECT_EQ(r.grid.rows(), one.tours());
+}
+
+TEST(Preprocess, CellsSummedInBlocksAsOnePassSumsThem) {
+  // 400 000 samples whose E2 runs through the index (359.9° → 0°) twice, one way and back, with
+  // skipped counts, a stretch of unknown positions longer than a block, RawE1 outside 1..N and
+  // samples without a range: every cell's range, E2 and counts equal one pass along the stream
+  // (written out here with the same unwrap), bit for bit.
+  std::vector<Sample> s;
+  std::uint32_t skip = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const double t = i / 400000.0;
+    double e2 = 359.0 + 2.0 * std::sin(6.0 * t);  // 357..361, through 360 = 0 several times
+    if (e2 >= 360.0) e2 -= 360.0;
+    Sample x = helix_sample(i, e2);
+    if (i % 9973 == 0) skip += 3;
+    x.raw_e1 = (x.raw_e1 - 1 + skip) % 6152 + 1;
+    if (i > 100000 && i < 250000 && i % 3 == 0) x.status |= sample_status::kEncoderUnknown;
+    if (i > 260000 && i < 330000) x.status |= sample_status::kEncoderUnknown;
+    if (i % 50021 == 17) x.raw_e1 = 7000;
+    if (i % 7 == 0) x.range_m = 0.0;  // no range: its E2 still counts where no sample has one
+    s.push_back(x);
+  }
+  const PreprocessResult r = preprocess(s, default_rig_profile());
+  // One pass, the serial way.
+  const std::size_t cells = r.grid.size();
+  std::vector<double> range(cells, 0.0), e2(cells, 0.0), e2_unranged(cells, 0.0);
+  std::vector<std::int32_t> n(cells, 0), ranged(cells, 0);
+  E2Unwrapper unwrap;
+  std::size_t tour = 0;
+  std::uint32_t previous = 0;
+  bool started = false;
+  for (const Sample& x : s) {
+    if (x.raw_e1 < 1 || x.raw_e1 > 6152 || (x.status & sample_status::kEncoderUnknown)) continue;
+    if (started && x.raw_e1 < previous) ++tour;
+    started = true;
+    previous = x.raw_e1;
+    const double e = unwrap(x.e2_deg);
+    const std::size_t k = tour * 6152 + (x.raw_e1 - 1);
+    ASSERT_LT(k, cells);
+    ++n[k];
+    if (x.range_m > 0.0) {
+      range[k] += x.range_m;
+      e2[k] += e;
+      ++ranged[k];
+    } else {
+      e2_unranged[k] += e;
+    }
+  }
+  const auto got_range = r.grid.get<double>(channel::kRangeM);
+  const auto got_e2 = r.grid.get<double>(channel::kE2Deg);
+  const auto got_n = r.grid.get<std::int32_t>(channel::kSamples);
+  std::size_t points = 0, wrapped = 0;
+  for (std::size_t k = 0; k < cells; ++k) {
+    ASSERT_EQ(got_n[k], n[k]) << "cell " << k;
+    if (n[k] == 0) continue;
+    const double mean_e2 = ranged[k] > 0 ? e2[k] / ranged[k] : e2_unranged[k] / n[k];
+    ASSERT_EQ(got_e2[k], reduce_e2_deg(mean_e2)) << "cell " << k;
+    wrapped += mean_e2 >= 360.0;
+    if (ranged[k] == 0) continue;
+    ++points;
+    ASSERT_EQ(got_range[k], range[k] / ranged[k]) << "cell " << k;
+  }
+  EXPECT_EQ(r.points, points);
+  EXPECT_GT(wrapped, 1000u);  // cells past the index, unwrapped into the next turn
 }
 
 TEST(Preprocess, EmptyInputGivesAnEmptyGrid) {
