@@ -3,12 +3,15 @@
 // of its inliers that are not thin strips (where the plane merely crosses another surface); once
 // it is environment it claims every inlier, so an object standing on the floor loses only its
 // bottom few centimetres to the floor and becomes its own component.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <tuple>
 #include <utility>
@@ -42,6 +45,7 @@ int hypotheses_needed(std::size_t inliers, std::size_t sample) {
   return n < kHypotheses ? static_cast<int>(n) : kHypotheses;
 }
 constexpr std::size_t kScoreSample = 4000;
+constexpr int kHypothesisBatch = 16;          // hypotheses scored side by side
 constexpr std::size_t kExtentSample = 20000;  // quantiles of the extent from at most this many
 constexpr std::size_t kBlock = std::size_t{1} << 14;  // candidates per parallel block
 
@@ -213,15 +217,20 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       return std::uniform_int_distribution<std::size_t>(0, m - 1)(rng);
     };
     auto free_cell = [&](std::size_t k) { return c.usable[k] && env[k] < 0 && !tried[k]; };
-    std::vector<Eigen::Vector3d> sample;
+    // The scoring sample: drawn in order, its points fetched side by side (a cache miss each).
     const std::size_t m = std::min(kScoreSample, candidates.size());
-    sample.reserve(m);
-    for (std::size_t i = 0; i < m; ++i)
-      sample.push_back(c.point(candidates[pick(candidates.size())]));
+    std::vector<std::uint32_t> drawn(m);
+    for (std::size_t i = 0; i < m; ++i) drawn[i] = candidates[pick(candidates.size())];
+    std::vector<Eigen::Vector3d> sample(m);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 512),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i)
+                          sample[i] = c.point(drawn[i]);
+                      });
 
-    Plane best;
-    std::size_t best_score = 0;
-    for (int h = 0, needed = kHypotheses; h < needed; ++h) {
+    // A hypothesis: the plane through a random free cell and two free cells near it; none when
+    // the draws find no such pair or the three are collinear.
+    auto draw_hypothesis = [&]() -> std::optional<Plane> {
       const std::size_t a = candidates[pick(candidates.size())];
       const long ar = static_cast<long>(a / cols), ac = static_cast<long>(a % cols);
       std::size_t near[2] = {Grid::npos, Grid::npos};
@@ -233,22 +242,54 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
         const std::size_t k = g.index(static_cast<std::size_t>(rr), static_cast<std::size_t>(cc));
         if (k != a && free_cell(k)) near[j++] = k;
       }
-      if (near[1] == Grid::npos) continue;
+      if (near[1] == Grid::npos) return std::nullopt;
       const Eigen::Vector3d pa = c.point(a);
       Eigen::Vector3d nn = (c.point(near[0]) - pa).cross(c.point(near[1]) - pa);
-      if (nn.norm() < 1e-12) continue;
+      if (nn.norm() < 1e-12) return std::nullopt;
       nn.normalize();
-      const Plane p{nn, nn.dot(pa)};
-      // Scored until it can no longer beat the best: the same winner as scoring all, sooner.
+      return Plane{nn, nn.dot(pa)};
+    };
+    // Scored until it can no longer beat `to_beat`: the same winner as scoring all, sooner.
+    auto score_of = [&](const Plane& p, std::size_t to_beat) {
       std::size_t score = 0, left = sample.size();
       for (const auto& q : sample) {
         score += p.distance(q) < tol;
-        if (score + --left <= best_score) break;
+        if (score + --left <= to_beat) break;
       }
-      if (score > best_score) {
-        best_score = score;
-        best = p;
-        needed = hypotheses_needed(best_score, sample.size());
+      return score;
+    };
+    // Hypotheses drawn in order in batches and scored side by side against the best before the
+    // batch (one that cannot beat that cannot beat a better one either), then taken in order as
+    // one loop takes them. Where the adaptive stop falls inside a batch, the generator is set
+    // back to its state after that hypothesis: the draws are exactly one loop's.
+    Plane best;
+    std::size_t best_score = 0;
+    std::vector<std::optional<Plane>> batch;
+    std::vector<std::mt19937_64> after;
+    std::vector<std::size_t> scores;
+    for (int h = 0, needed = kHypotheses; h < needed;) {
+      const auto size = static_cast<std::size_t>(std::min(kHypothesisBatch, needed - h));
+      batch.clear();
+      after.clear();
+      for (std::size_t i = 0; i < size; ++i) {
+        batch.push_back(draw_hypothesis());
+        after.push_back(rng);
+      }
+      scores.assign(size, 0);
+      const std::size_t to_beat = best_score;
+      tbb::parallel_for(std::size_t{0}, size, [&](std::size_t i) {
+        if (batch[i]) scores[i] = score_of(*batch[i], to_beat);
+      });
+      for (std::size_t i = 0; i < size; ++i) {
+        if (batch[i] && scores[i] > best_score) {
+          best_score = scores[i];
+          best = *batch[i];
+          needed = hypotheses_needed(best_score, sample.size());
+        }
+        if (++h >= needed) {
+          rng = after[i];
+          break;
+        }
       }
     }
     if (best_score < 3) break;
