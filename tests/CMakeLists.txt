@@ -2,12 +2,28 @@
 set(HELIX_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
     "Folder of the real-sensor scans (../shared/data/real)")
 
-# Under the sanitizers the test files themselves are built at -O0: clang's -O1 pass over the
-# gtest macros costs twice the compile time, while the code under test (src/ libraries, and any
-# non-test source a test compiles in, e.g. bench/noise_truth.cpp) keeps the build type's -O1.
-# ASan and UBSan check -O0 code at least as thoroughly.
-if(HELIX_SANITIZE)
-  set(HELIX_TEST_OPTIONS -O0)
+# The test files themselves are built at a lower level than the code under test whenever the
+# build type optimises (Release -O3, the asan preset's -O1): optimising the gtest macros and
+# fixtures costs most of a test file's compile time and changes nothing that is tested. The code
+# under test keeps the build type's level: the src/ libraries, and any non-test source a test
+# compiles in (e.g. bench/noise_truth.cpp) gets that level back below.
+# HELIX_TEST_OPT: -Og with GCC (Release) compiles as fast as -O0 with the shared PCH, and the
+# inline functions a test file emits are optimised: the linker keeps the first copy of each, the
+# test file's, for the libraries too (std::sort, Eigen kernels), so -O0 copies would slow the code
+# under test. -O0 under the sanitizers (ASan and UBSan check -O0 code at least as thoroughly).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" HELIX_BUILD_TYPE_UPPER)
+string(REGEX MATCHALL "(^| )-O[0-9sgz]*" HELIX_BUILD_TYPE_OPT "${CMAKE_CXX_FLAGS_${HELIX_BUILD_TYPE_UPPER}}")
+list(POP_BACK HELIX_BUILD_TYPE_OPT HELIX_UNDER_TEST_OPT)  # the last -O wins, as on the command line
+string(STRIP "${HELIX_UNDER_TEST_OPT}" HELIX_UNDER_TEST_OPT)
+if(HELIX_UNDER_TEST_OPT AND NOT HELIX_UNDER_TEST_OPT STREQUAL "-O0")
+  if(HELIX_SANITIZE)
+    set(HELIX_TEST_OPT_DEFAULT -O0)
+  else()
+    set(HELIX_TEST_OPT_DEFAULT -Og)
+  endif()
+  set(HELIX_TEST_OPT ${HELIX_TEST_OPT_DEFAULT} CACHE STRING
+      "Optimisation level of the test files (the code under test keeps the build type's)")
+  set(HELIX_TEST_OPTIONS ${HELIX_TEST_OPT})
 endif()
 
 # One PCH for every test executable (cmake/HelixPch.cmake): gtest, nlohmann/json and Eigen are
@@ -44,7 +60,8 @@ function(helix_test name)
     if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${PROJECT_SOURCE_DIR}/tests/")
       set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
       if(HELIX_TEST_OPTIONS)
-        set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS -O1)
+        set_source_files_properties(${src} TARGET_DIRECTORY ${name}
+                                    PROPERTIES COMPILE_OPTIONS ${HELIX_UNDER_TEST_OPT})
       endif()
     endif()
   endforeach()
