@@ -7,6 +7,14 @@
 
 namespace helix::process {
 
+Eigen::Matrix3d PlaneAccumulator::sum_sq() const {
+  Eigen::Matrix3d m;
+  m << sq_[kXX], sq_[kYX], sq_[kZX],  //
+      sq_[kYX], sq_[kYY], sq_[kZY],   //
+      sq_[kZX], sq_[kZY], sq_[kZZ];
+  return m;
+}
+
 void PlaneAccumulator::merge(const PlaneAccumulator& other) {
   if (other.n_ == 0) return;
   if (n_ == 0) {
@@ -14,17 +22,26 @@ void PlaneAccumulator::merge(const PlaneAccumulator& other) {
     return;
   }
   // Re-express the other's sums about this shift: q' = q + (other.shift − shift).
-  const Eigen::Vector3d d = other.shift_ - shift_;
+  const Eigen::Vector3d d = other.shift() - shift();
+  const Eigen::Vector3d s = other.sum();
   const double m = static_cast<double>(other.n_);
-  sum_sq_ += other.sum_sq_ + other.sum_ * d.transpose() + d * other.sum_.transpose() +
-             m * d * d.transpose();
-  sum_ += other.sum_ + m * d;
+  // Entry (i, j) of Σ q' q'ᵀ = Σ q qᵀ + s dᵀ + d sᵀ + m d dᵀ, for the lower triangle.
+  auto moved = [&](std::size_t i, std::size_t j) {
+    const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
+    return other.sq_[index(i, j)] + s[a] * d[b] + d[a] * s[b] + m * d[a] * d[b];
+  };
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j <= i; ++j) sq_[index(i, j)] += moved(i, j);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto a = static_cast<Eigen::Index>(i);
+    sum_[i] += s[a] + m * d[a];
+  }
   n_ += other.n_;
 }
 
 Eigen::Vector3d PlaneAccumulator::centroid() const {
   return n_ == 0 ? Eigen::Vector3d::Zero()
-                 : Eigen::Vector3d(shift_ + sum_ / static_cast<double>(n_));
+                 : Eigen::Vector3d(shift() + sum() / static_cast<double>(n_));
 }
 
 namespace {
@@ -44,7 +61,7 @@ PlaneFit PlaneAccumulator::fit() const {
     f.rms_m = std::numeric_limits<double>::quiet_NaN();
     return f;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum_, sum_sq_));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum(), sum_sq()));
   Eigen::Vector3d n = eig.eigenvectors().col(0);  // eigenvalues ascending: the normal
   const Eigen::Vector3d c = centroid();
   double d = n.dot(c);
@@ -60,7 +77,7 @@ PlaneFit PlaneAccumulator::fit() const {
 
 Eigen::Vector2d PlaneAccumulator::in_plane_sigma_m() const {
   if (n_ < 3) return Eigen::Vector2d::Zero();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum_, sum_sq_),
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum(), sum_sq()),
                                                            Eigen::EigenvaluesOnly);
   return {std::sqrt(std::max(0.0, eig.eigenvalues()[2])),
           std::sqrt(std::max(0.0, eig.eigenvalues()[1]))};

@@ -3,6 +3,7 @@
 /// per object that SPEC §4 asks for "beyond the thesis", orthogonal so any orientation works.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <span>
 
@@ -26,13 +27,23 @@ PlaneFit fit_plane(std::span<const Eigen::Vector3d> points);
 /// point so the covariance keeps its precision far from the origin.
 class PlaneAccumulator {
  public:
-  // Inline: segmentation adds every inlier of every RANSAC plane, millions per scan.
+  // Inline, on plain doubles: segmentation adds every inlier of every RANSAC plane, millions per
+  // scan. Written with Eigen types (`sum_sq += q qᵀ` on a Matrix3d) the sums went through memory
+  // on every point, 6–7× slower; these are the same additions in the same order, so the same bits.
   void add(const Eigen::Vector3d& p) {
-    if (n_ == 0) shift_ = p;
-    const Eigen::Vector3d q = p - shift_;
+    if (n_ == 0) shift_ = {p.x(), p.y(), p.z()};
+    const double x = p.x() - shift_[0], y = p.y() - shift_[1], z = p.z() - shift_[2];
     ++n_;
-    sum_ += q;
-    sum_sq_ += q * q.transpose();
+    sum_[0] += x;
+    sum_[1] += y;
+    sum_[2] += z;
+    // Only the lower triangle: the covariance is symmetric and its eigensolver reads no more.
+    sq_[kXX] += x * x;
+    sq_[kYX] += y * x;
+    sq_[kZX] += z * x;
+    sq_[kYY] += y * y;
+    sq_[kZY] += z * y;
+    sq_[kZZ] += z * z;
   }
   void merge(const PlaneAccumulator& other);
   std::size_t count() const { return n_; }
@@ -44,10 +55,21 @@ class PlaneAccumulator {
   Eigen::Vector2d in_plane_sigma_m() const;
 
  private:
+  // Lower-triangle entries of Σ q qᵀ, q = p − shift.
+  static constexpr std::size_t kXX = 0, kYX = 1, kZX = 2, kYY = 3, kZY = 4, kZZ = 5;
+  /// Where entry (i, j), i ≥ j, is kept.
+  static constexpr std::size_t index(std::size_t i, std::size_t j) {
+    return j == 0 ? i : j == 1 ? 2 + i : kZZ;
+  }
+  Eigen::Vector3d shift() const { return {shift_[0], shift_[1], shift_[2]}; }
+  Eigen::Vector3d sum() const { return {sum_[0], sum_[1], sum_[2]}; }
+  /// Σ q qᵀ with the upper triangle mirrored from the lower.
+  Eigen::Matrix3d sum_sq() const;
+
   std::size_t n_ = 0;
-  Eigen::Vector3d shift_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d sum_sq_ = Eigen::Matrix3d::Zero();
+  std::array<double, 3> shift_{};
+  std::array<double, 3> sum_{};
+  std::array<double, 6> sq_{};
 };
 
 }  // namespace helix::process

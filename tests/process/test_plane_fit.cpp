@@ -2,6 +2,7 @@
 // the origin, and the accumulator's merge equal to one pass.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
@@ -67,6 +68,61 @@ TEST(PlaneFit, MergeEqualsOnePassAndDegenerateSetsSayNothing) {
   EXPECT_EQ(f.points, 2u);
   EXPECT_TRUE(std::isnan(f.rms_m));
   EXPECT_EQ(f.normal, Eigen::Vector3d::Zero());
+}
+
+// The accumulator keeps its sums in plain doubles for speed; they must be the very sums of the
+// textbook matrix form (shift by the first point, Σ q qᵀ as a Matrix3d, the other's sums moved to
+// this shift on merge), so segmentation's planes did not change by a bit when it was rewritten.
+TEST(PlaneFit, AccumulatorSumsAreTheMatrixSumsBitForBit) {
+  const auto pts = plane_points({0.3, 0.9, -0.2}, -4.0, 0.01, 5000, 11, {3.0, -1.0, 7.0});
+  struct MatrixSums {
+    std::size_t n = 0;
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero(), sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
+    void add(const Eigen::Vector3d& p) {
+      if (n++ == 0) shift = p;
+      const Eigen::Vector3d q = p - shift;
+      sum += q;
+      sq += q * q.transpose();
+    }
+    void merge(const MatrixSums& o) {
+      const Eigen::Vector3d d = o.shift - shift;
+      const double m = static_cast<double>(o.n);
+      sq += o.sq + o.sum * d.transpose() + d * o.sum.transpose() + m * d * d.transpose();
+      sum += o.sum + m * d;
+      n += o.n;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig() const {
+      const double inv = 1.0 / static_cast<double>(n);
+      const Eigen::Vector3d mean = sum * inv;
+      return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sq * inv - mean * mean.transpose());
+    }
+  };
+  auto same_plane = [](const PlaneAccumulator& acc, const MatrixSums& ref) {
+    const auto eig = ref.eig();
+    const Eigen::Vector3d n = eig.eigenvectors().col(0);
+    const Eigen::Vector3d c = ref.shift + ref.sum / static_cast<double>(ref.n);
+    const double sign = n.dot(c) > 0 ? -1.0 : 1.0;  // fit() turns the normal towards the origin
+    EXPECT_EQ(acc.fit().normal, sign * n);
+    EXPECT_EQ(acc.fit().rms_m, std::sqrt(eig.eigenvalues()[0]));
+    EXPECT_EQ(acc.in_plane_sigma_m(),
+              Eigen::Vector2d(std::sqrt(eig.eigenvalues()[2]), std::sqrt(eig.eigenvalues()[1])));
+    EXPECT_EQ(acc.centroid(), c);
+  };
+  // Merged at many places: a changed rounding shows in some of them.
+  for (std::size_t split = 100; split < pts.size(); split += 400) {
+    MatrixSums ref_a, ref_b;
+    PlaneAccumulator a, b;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      (i < split ? ref_a : ref_b).add(pts[i]);
+      (i < split ? a : b).add(pts[i]);
+    }
+    same_plane(a, ref_a);
+    same_plane(b, ref_b);
+    a.merge(b);
+    ref_a.merge(ref_b);
+    same_plane(a, ref_a);
+  }
 }
 
 }  // namespace
