@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/params_json.hpp"
+
 namespace helix {
 
 const ParamTable<AcquisitionParams>& AcquisitionParams::params() {

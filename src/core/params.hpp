@@ -1,14 +1,19 @@
 #pragma once
 /// Declare-once parameter tables: each option of a stage or config has one entry (key with unit,
 /// CLI flag, unit, valid range, help); the default is the member initializer of the options struct.
-/// The table drives JSON config, validation, CLI flags and the web form.
+/// The table drives JSON config, validation, CLI flags and the web form. Only the forward
+/// declaration of nlohmann::json is parsed here: apply_json's JSON work is compiled once in
+/// core/params.cpp, and to_json / describe are defined in core/params_json.hpp (include it where
+/// you call them).
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -34,6 +39,28 @@ std::string_view to_string(ParamKind kind);
 
 /// Range text for messages and help: "[32, 50000] Hz".
 std::string describe_range(const ParamSpec& spec);
+
+/// The JSON side of apply_json, compiled once in core/params.cpp for every table.
+namespace params_json {
+/// The members of `j` in order, each key with its value (pointing into `j`); Error(kind, source)
+/// unless `j` is an object ("<owner> must be a JSON object").
+std::vector<std::pair<std::string, const nlohmann::json*>> members(const nlohmann::json& j,
+                                                                   const std::string& owner,
+                                                                   const std::string& source,
+                                                                   ErrorKind kind);
+/// Reads `v` into `out` of parameter `key`; Error(kind, source) when `v` has the wrong type
+/// ("parameter 'k' must be a number, got ...") or an integer is out of range.
+void read(const nlohmann::json& v, double& out, const std::string& key, const std::string& source,
+          ErrorKind kind);
+void read(const nlohmann::json& v, int& out, const std::string& key, const std::string& source,
+          ErrorKind kind);
+void read(const nlohmann::json& v, std::int64_t& out, const std::string& key,
+          const std::string& source, ErrorKind kind);
+void read(const nlohmann::json& v, bool& out, const std::string& key, const std::string& source,
+          ErrorKind kind);
+void read(const nlohmann::json& v, std::string& out, const std::string& key,
+          const std::string& source, ErrorKind kind);
+}  // namespace params_json
 
 template <class Options>
 class ParamTable {
@@ -94,40 +121,23 @@ class ParamTable {
   /// errors of `kind` naming `source` and the key.
   void apply_json(Options& o, const nlohmann::json& j, const std::string& source,
                   ErrorKind kind = ErrorKind::usage) const {
-    if (!j.is_object()) throw Error(kind, source, owner_ + " must be a JSON object");
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      const Entry* e = find(it.key());
-      if (!e) throw Error(kind, source, "unknown " + owner_ + " key '" + it.key() + "'" + known());
-      set_from_json(*e, o, it.value(), source, kind);
+    for (const auto& member : params_json::members(j, owner_, source, kind)) {
+      const std::string& key = member.first;
+      const nlohmann::json& value = *member.second;
+      const Entry* e = find(key);
+      if (!e) throw Error(kind, source, "unknown " + owner_ + " key '" + key + "'" + known());
+      std::visit([&](auto m) { params_json::read(value, o.*m, e->spec.key, source, kind); },
+                 e->member);
       check(*e, o, kind, source);
     }
   }
 
-  nlohmann::json to_json(const Options& o) const {
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& e : entries_)
-      std::visit([&](auto m) { j[e.spec.key] = o.*m; }, e.member);
-    return j;
-  }
+  /// Every parameter's value by key (core/params_json.hpp).
+  nlohmann::json to_json(const Options& o) const;
 
-  /// Every parameter with its unit, default (from Options{}), range and help.
-  nlohmann::json describe() const {
-    static const Options defaults{};  // static: g++ 12 warns spuriously about a local here
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& e : entries_) {
-      nlohmann::json p = {{"key", e.spec.key},     {"flag", e.spec.flag},
-                          {"unit", e.spec.unit},   {"help", e.spec.help},
-                          {"kind", to_string(e.spec.kind)}};
-      std::visit([&](auto m) { p["default"] = defaults.*m; }, e.member);
-      if (e.spec.kind == ParamKind::real || e.spec.kind == ParamKind::integer) {
-        if (std::isfinite(e.spec.min)) p["min"] = e.spec.min;
-        if (std::isfinite(e.spec.max)) p["max"] = e.spec.max;
-      }
-      if (e.spec.kind == ParamKind::choice) p["choices"] = e.spec.choices;
-      list.push_back(std::move(p));
-    }
-    return list;
-  }
+  /// Every parameter with its unit, default (from Options{}), range and help
+  /// (core/params_json.hpp).
+  nlohmann::json describe() const;
 
  private:
   template <class M>
@@ -165,46 +175,6 @@ class ParamTable {
               for (const auto& c : s.choices) ok = ok || c == v;
               if (!ok) fail("'" + v + "'");
             }
-          }
-        },
-        e.member);
-  }
-
-  static void set_from_json(const Entry& e, Options& o, const nlohmann::json& v,
-                            const std::string& source, ErrorKind kind) {
-    auto wrong = [&](const char* expected) {
-      throw Error(kind, source,
-                  "parameter '" + e.spec.key + "' must be " + expected + ", got " + v.dump());
-    };
-    std::visit(
-        [&](auto m) {
-          using V = std::remove_cvref_t<decltype(o.*m)>;
-          if constexpr (std::is_same_v<V, double>) {
-            if (!v.is_number()) wrong("a number");
-            o.*m = v.template get<double>();
-          } else if constexpr (std::is_same_v<V, int> || std::is_same_v<V, std::int64_t>) {
-            if (v.is_number_integer()) {
-              const auto wide = v.template get<std::int64_t>();
-              if constexpr (std::is_same_v<V, int>) {
-                if (wide < std::numeric_limits<int>::min() ||
-                    wide > std::numeric_limits<int>::max())
-                  wrong("an integer in range");
-              }
-              o.*m = static_cast<V>(wide);
-            } else if (v.is_number_float() && std::floor(v.template get<double>()) ==
-                                                  v.template get<double>()) {
-              const double d = v.template get<double>();
-              if (!(std::fabs(d) < 9.0e15)) wrong("an integer in range");
-              o.*m = static_cast<V>(d);
-            } else {
-              wrong("an integer");
-            }
-          } else if constexpr (std::is_same_v<V, bool>) {
-            if (!v.is_boolean()) wrong("true or false");
-            o.*m = v.template get<bool>();
-          } else {
-            if (!v.is_string()) wrong("a string");
-            o.*m = v.template get<std::string>();
           }
         },
         e.member);

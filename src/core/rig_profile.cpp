@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/params_json.hpp"
+
 namespace helix {
 
 const ParamTable<RigProfile>& RigProfile::params() {

@@ -4,6 +4,9 @@
 #include <array>
 #include <chrono>
 #include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/params_json.hpp"
 
 namespace helix::process {
 

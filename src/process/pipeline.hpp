@@ -5,7 +5,7 @@
 /// caller's: it turns raw helix samples into the grid this runs on.
 
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

@@ -1,5 +1,7 @@
 #include "process/pipeline_report.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "process/report.hpp"
 
 namespace helix::process {

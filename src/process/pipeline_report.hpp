@@ -2,7 +2,7 @@
 /// The report sections of the pipeline's stages (SPEC §4.1, `helixscan.report/1`): resolution,
 /// noise, segmentation, objects, mesh and, with line fitting, line_fit — lengths in millimetres.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "process/pipeline.hpp"
 

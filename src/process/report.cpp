@@ -1,6 +1,7 @@
 #include "process/report.hpp"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 namespace helix::process {
 

@@ -1,6 +1,7 @@
 #include "process/scan_run.hpp"
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 
 #include "io/format_detect.hpp"
 #include "io/organized_scan.hpp"

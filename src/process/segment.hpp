@@ -3,7 +3,7 @@
 /// threshold conditions (Eqs. 3.1–3.5), 3D objects as connected components over the grid, the
 /// environment (floor, walls, ceiling) apart from the objects, and a TLS plane per object.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

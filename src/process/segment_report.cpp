@@ -1,5 +1,6 @@
 // SegmentResult → the report's "segmentation" and "objects" sections (SPEC §4.1, mm).
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "process/segment.hpp"
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <deque>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/rig_profile.hpp"

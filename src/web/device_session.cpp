@@ -1,6 +1,7 @@
 #include "web/device_session.hpp"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 #include "acquire/device_spec.hpp"
 #include "core/error.hpp"

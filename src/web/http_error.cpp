@@ -1,5 +1,7 @@
 #include "web/http_error.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace helix::web {
 
 int status_of(const Error& e) {

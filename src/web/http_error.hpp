@@ -1,7 +1,7 @@
 #pragma once
 /// The API's error: an HTTP status with the JSON body of docs/api.md "Errors".
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
 

@@ -1,5 +1,7 @@
 #include "web/http_util.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
 #include "web/http_error.hpp"
 

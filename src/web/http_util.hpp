@@ -5,7 +5,7 @@
 #include <httplib.h>
 
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 namespace helix::web {

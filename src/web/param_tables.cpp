@@ -1,6 +1,9 @@
 #include "web/param_tables.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "core/acquisition_params.hpp"
+#include "core/params_json.hpp"
 #include "device/sim/sim_options.hpp"
 #include "process/pipeline.hpp"
 

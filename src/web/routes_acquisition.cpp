@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "web/api_context.hpp"
 #include "web/http_error.hpp"

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "core/rig_profile.hpp"
 #include "web/api_context.hpp"

@@ -1,5 +1,7 @@
 /// GET /api/devices, POST/GET/DELETE /api/device (docs/api.md "Devices").
 
+#include <nlohmann/json.hpp>
+
 #include "web/api_context.hpp"
 #include "web/http_util.hpp"
 

@@ -1,6 +1,8 @@
 /// POST /api/plan and POST /api/measure/{what} (docs/api.md "Parameters and the plan",
 /// "Measurements before sampling").
 
+#include <nlohmann/json.hpp>
+
 #include "acquire/measure.hpp"
 #include "acquire/planner.hpp"
 #include "web/api_context.hpp"

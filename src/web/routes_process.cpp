@@ -1,5 +1,7 @@
 /// PROCESS DATA, re-mesh and the binary geometry (docs/api.md "Scans, processing, geometry").
 
+#include <nlohmann/json.hpp>
+
 #include "web/api_context.hpp"
 #include "web/http_error.hpp"
 #include "web/http_util.hpp"

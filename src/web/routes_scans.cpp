@@ -1,6 +1,7 @@
 /// GET /api/scans, /api/scans/{id}, its report and its files (docs/api.md "Scans").
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "io/file_util.hpp"

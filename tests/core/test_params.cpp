@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/params.hpp"
+#include "core/params_json.hpp"
 
 namespace helix {
 namespace {

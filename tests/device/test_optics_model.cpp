@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/params_json.hpp"
 #include "core/rig_profile.hpp"
 #include "device/sim/scene/optics.hpp"
 #include "scene_test_util.hpp"

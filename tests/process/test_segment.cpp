@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/params_json.hpp"
 #include "process/breakpoints.hpp"
 #include "process/segment.hpp"
 #include "synthetic_scan.hpp"
