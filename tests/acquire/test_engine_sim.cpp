@@ -159,7 +159,11 @@ TEST(EngineSim, Table29EveryCallbackThresholdWritesTheRemainder) {
       {10000.0, {100, 500, 1000, 3000, 5000, 10000, 15000, 20000}},
       {20000.0, {100, 20000}}};  // the smallest and the largest of the 20 000 samples/s rows
   for (const auto& [rate, thresholds] : rows) {
-    for (const std::int64_t threshold : thresholds) {
+    for (std::size_t k = 0; k < thresholds.size(); ++k) {
+      // Under ASan + UBSan (HELIX_TEST_SANITIZED) every other threshold and the largest, 6 of the
+      // 10 scans; Release scans them all.
+      if (HELIX_TEST_SANITIZED && k % 2 == 1 && k + 1 != thresholds.size()) continue;
+      const std::int64_t threshold = thresholds[k];
       SCOPED_TRACE("rate " + std::to_string(rate) + ", threshold " + std::to_string(threshold));
       const AcquisitionParams p = params(rate, 800000, threshold, 15.0);
       const Recorded run = record(sim_request(true), p, out_path("t29.hxs"));

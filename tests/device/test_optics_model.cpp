@@ -124,8 +124,11 @@ TEST(OpticsModel, RangeNoiseIsNormal) {
   quiet.range_noise = false;
   const double r0 = fire(Optics(scene, kRig, quiet)).range_m;
   const Optics optics(scene, kRig);
-  constexpr int kN = 100000;
-  std::vector<double> e(kN);
+  // 25 000 draws under ASan + UBSan (HELIX_TEST_SANITIZED), 100 000 in Release; each tolerance
+  // stays the same number of standard errors (times sqrt(100 000 / N)).
+  const int kN = HELIX_TEST_SANITIZED ? 25000 : 100000;
+  const double k = std::sqrt(100000.0 / kN);
+  std::vector<double> e(static_cast<std::size_t>(kN));
   std::mt19937_64 rng(7);
   double s = 0, s2 = 0;
   for (double& x : e) {
@@ -138,7 +141,7 @@ TEST(OpticsModel, RangeNoiseIsNormal) {
     s2 += x * x;
   }
   const double sd = std::sqrt(s2 / kN);
-  EXPECT_NEAR(s / kN / sd, 0.0, 0.015);  // mean: 4.7 standard errors
+  EXPECT_NEAR(s / kN / sd, 0.0, 0.015 * k);  // mean: 4.7 standard errors
   int in1 = 0, in2 = 0, out3 = 0, out35 = 0;
   for (const double x : e) {
     const double z = std::abs(x / sd);
@@ -147,11 +150,12 @@ TEST(OpticsModel, RangeNoiseIsNormal) {
     out3 += z > 3;
     out35 += z > 3.5;
   }
-  EXPECT_NEAR(in1 / double(kN), 0.6827, 0.007);
-  EXPECT_NEAR(in2 / double(kN), 0.9545, 0.003);
-  EXPECT_NEAR(out3 / double(kN), 0.0027, 0.0008);
-  EXPECT_GT(out35, 20);  // P(|z| > 3.5) = 4.7e-4: ≈ 47 expected
-  EXPECT_LT(out35, 90);
+  EXPECT_NEAR(in1 / double(kN), 0.6827, 0.007 * k);
+  EXPECT_NEAR(in2 / double(kN), 0.9545, 0.003 * k);
+  EXPECT_NEAR(out3 / double(kN), 0.0027, 0.0008 * k);
+  // P(|z| > 3.5) = 4.7e-4: ≈ 47 expected of 100 000 (20 < n < 90), ≈ 12 of 25 000 (5 < n < 22)
+  EXPECT_GT(out35, 20 * kN / 100000);
+  EXPECT_LT(out35, 90 * kN / 100000);
 }
 
 TEST(OpticsModel, CalibratedAgainstTheThesisNumbers) {

@@ -154,9 +154,11 @@ TEST(Raycast, PacketsAgreeWithSingleRays) {
 TEST(Raycast, ConcurrentMeasureCallsGiveTheSerialResults) {
   const RigProfile rig = default_rig_profile();
   const Optics optics(load_builtin_scene("corridor"), rig);
+  // 5000 beams a thread under ASan + UBSan (HELIX_TEST_SANITIZED), 20 000 in Release.
+  const int beams = HELIX_TEST_SANITIZED ? 5000 : 20000;
   auto run = [&](std::uint64_t seed, std::vector<BeamReturn>& out) {
     std::mt19937_64 rng(seed), dirs(seed + 100);
-    for (int i = 0; i < 20000; ++i)
+    for (int i = 0; i < beams; ++i)
       out.push_back(optics.measure(Eigen::Vector3d::Zero(), random_unit(dirs), 25.0, rng));
   };
   std::vector<BeamReturn> a, b, serial_a, serial_b;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "noise_truth.hpp"
 #include "process/noise.hpp"
@@ -33,7 +35,11 @@ Scores score_scene(const std::string& scene, std::int64_t seed = 1) {
 
 TEST(NoiseTruth, MixedFindsTheMixedPixelsOfEveryChapter4Scene) {
   test::PrecisionRecall thesis_all, mixed_all;
-  for (const std::string& scene : test::noise_truth_scenes()) {
+  const std::vector<std::string> scenes = test::noise_truth_scenes();
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    // Every other scene under ASan + UBSan (HELIX_TEST_SANITIZED); all nine in Release.
+    if (HELIX_TEST_SANITIZED && i % 2 == 1) continue;
+    const std::string& scene = scenes[i];
     const Scores s = score_scene(scene);
     std::printf(
         "%-22s mixed %4llu | thesis flags %4llu P %.3f R %.3f | mixed flags %4llu P %.3f R %.3f\n",
