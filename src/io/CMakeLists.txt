@@ -35,3 +35,8 @@ helix_library(io
   PUBLIC_DEPS helix_core
   PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf TBB::tbb
 )
+# Unity batches: the readers and writers parse the same std, core and JSON headers; a batch parses
+# them once. A file stays apart when a helper of its anonymous namespace has the name and
+# signature of one in its batch (preprocessed_text.cpp's fail(), as thesis_text.cpp's).
+set_target_properties(helix_io PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+set_source_files_properties(preprocessed_text.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -32,3 +32,9 @@ target_compile_definitions(helix_web PRIVATE HELIX_WEB_DIR="${PROJECT_SOURCE_DIR
 # g++ 12 at -O3 reports ParamTable::describe()'s visit over member pointers of other types as
 # out-of-bounds reads of the defaults object (a false positive; clang and -O0 are silent).
 set_source_files_properties(param_tables.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
+# Most of a file's compile time here is nlohmann/json and cpp-httplib: parsing them and compiling
+# the same template instances again in each file. Three unity batches share that work. Eigen comes
+# first in a batch: httplib.h includes <resolv.h>, whose macro _res is a parameter name in Eigen's
+# product kernels, so Eigen parsed after httplib.h in the same batch does not compile.
+set_target_properties(helix_web PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6
+                      UNITY_BUILD_CODE_BEFORE_INCLUDE "#include <Eigen/Core>")

@@ -50,3 +50,9 @@ helix_library(scene
   PUBLIC_DEPS helix_core helix_device Eigen3::Eigen
   PRIVATE_DEPS embree helix_io ZLIB::ZLIB
 )
+# Two unity batches: the files parse the same Eigen, JSON and scene headers and compile the same
+# template instances, twice instead of once per file.
+# raycaster.cpp stays apart: in a batch it is an included file, and g++ reports its Impl (with a
+# member of an anonymous-namespace type) as a header type of internal linkage (-Wsubobject-linkage).
+set_target_properties(helix_scene PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+set_source_files_properties(raycaster.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
