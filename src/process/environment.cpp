@@ -157,21 +157,9 @@ Eigen::Vector2d robust_extent_m(const std::vector<Eigen::Vector3d>& points) {
   PlaneAccumulator acc;
   for (const auto& p : points) acc.add(p);
   const Eigen::Vector3d c = acc.centroid();
-  // The lower triangle of Σ (p − c)(p − c)ᵀ (all the eigensolver reads), summed in doubles that
-  // stay in registers: as a Matrix3d sum it went through memory on every point, 6× slower.
-  double xx = 0, yx = 0, zx = 0, yy = 0, zy = 0, zz = 0;
-  for (const auto& p : points) {
-    const double x = p.x() - c.x(), y = p.y() - c.y(), z = p.z() - c.z();
-    xx += x * x;
-    yx += y * x;
-    zx += z * x;
-    yy += y * y;
-    zy += z * y;
-    zz += z * z;
-  }
-  Eigen::Matrix3d cov;
-  cov << xx, yx, zx, yx, yy, zy, zx, zy, zz;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  LowerOuterSums cov;  // Σ (p − c)(p − c)ᵀ
+  for (const auto& p : points) cov.add(p.x() - c.x(), p.y() - c.y(), p.z() - c.z());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov.matrix());
   Eigen::Vector2d extent;
   // The two axes side by side (each a pass and two selections over up to 20 000 points).
   auto along = [&](int axis) {

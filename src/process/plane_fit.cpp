@@ -7,11 +7,11 @@
 
 namespace helix::process {
 
-Eigen::Matrix3d PlaneAccumulator::sum_sq() const {
+Eigen::Matrix3d LowerOuterSums::matrix() const {
   Eigen::Matrix3d m;
-  m << sq_[kXX], sq_[kYX], sq_[kZX],  //
-      sq_[kYX], sq_[kYY], sq_[kZY],   //
-      sq_[kZX], sq_[kZY], sq_[kZZ];
+  m << v[0], v[1], v[2],  //
+      v[1], v[3], v[4],   //
+      v[2], v[4], v[5];
   return m;
 }
 
@@ -28,10 +28,10 @@ void PlaneAccumulator::merge(const PlaneAccumulator& other) {
   // Entry (i, j) of Σ q' q'ᵀ = Σ q qᵀ + s dᵀ + d sᵀ + m d dᵀ, for the lower triangle.
   auto moved = [&](std::size_t i, std::size_t j) {
     const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
-    return other.sq_[index(i, j)] + s[a] * d[b] + d[a] * s[b] + m * d[a] * d[b];
+    return other.sq_.v[LowerOuterSums::index(i, j)] + s[a] * d[b] + d[a] * s[b] + m * d[a] * d[b];
   };
   for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j <= i; ++j) sq_[index(i, j)] += moved(i, j);
+    for (std::size_t j = 0; j <= i; ++j) sq_.v[LowerOuterSums::index(i, j)] += moved(i, j);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto a = static_cast<Eigen::Index>(i);
     sum_[i] += s[a] + m * d[a];
@@ -61,7 +61,7 @@ PlaneFit PlaneAccumulator::fit() const {
     f.rms_m = std::numeric_limits<double>::quiet_NaN();
     return f;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum(), sum_sq()));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum(), sq_.matrix()));
   Eigen::Vector3d n = eig.eigenvectors().col(0);  // eigenvalues ascending: the normal
   const Eigen::Vector3d c = centroid();
   double d = n.dot(c);
@@ -77,7 +77,7 @@ PlaneFit PlaneAccumulator::fit() const {
 
 Eigen::Vector2d PlaneAccumulator::in_plane_sigma_m() const {
   if (n_ < 3) return Eigen::Vector2d::Zero();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum(), sum_sq()),
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance(n_, sum(), sq_.matrix()),
                                                            Eigen::EigenvaluesOnly);
   return {std::sqrt(std::max(0.0, eig.eigenvalues()[2])),
           std::sqrt(std::max(0.0, eig.eigenvalues()[1]))};

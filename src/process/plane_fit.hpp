@@ -23,13 +23,34 @@ struct PlaneFit {
 /// The TLS plane of `points`.
 PlaneFit fit_plane(std::span<const Eigen::Vector3d> points);
 
+/// Σ v vᵀ over 3-vectors, kept as its lower triangle (all a symmetric eigensolver reads) in plain
+/// doubles. Summed on an Eigen Matrix3d the nine sums went through memory on every point, 6–7×
+/// slower; these are the same additions in the same order, so the same bits.
+struct LowerOuterSums {
+  std::array<double, 6> v{};  // entries (0,0) (1,0) (2,0) (1,1) (2,1) (2,2)
+
+  void add(double x, double y, double z) {
+    v[0] += x * x;
+    v[1] += y * x;
+    v[2] += z * x;
+    v[3] += y * y;
+    v[4] += z * y;
+    v[5] += z * z;
+  }
+  /// Where entry (i, j), i ≥ j, is kept.
+  static constexpr std::size_t index(std::size_t i, std::size_t j) {
+    return j == 0 ? i : j == 1 ? 2 + i : 5;
+  }
+  /// The whole matrix, the upper triangle mirrored from the lower.
+  Eigen::Matrix3d matrix() const;
+};
+
 /// Sums for a TLS plane fit, added to point by point (no copy of the points). Shifted by the first
 /// point so the covariance keeps its precision far from the origin.
 class PlaneAccumulator {
  public:
   // Inline, on plain doubles: segmentation adds every inlier of every RANSAC plane, millions per
-  // scan. Written with Eigen types (`sum_sq += q qᵀ` on a Matrix3d) the sums went through memory
-  // on every point, 6–7× slower; these are the same additions in the same order, so the same bits.
+  // scan.
   void add(const Eigen::Vector3d& p) {
     if (n_ == 0) shift_ = {p.x(), p.y(), p.z()};
     const double x = p.x() - shift_[0], y = p.y() - shift_[1], z = p.z() - shift_[2];
@@ -37,13 +58,7 @@ class PlaneAccumulator {
     sum_[0] += x;
     sum_[1] += y;
     sum_[2] += z;
-    // Only the lower triangle: the covariance is symmetric and its eigensolver reads no more.
-    sq_[kXX] += x * x;
-    sq_[kYX] += y * x;
-    sq_[kZX] += z * x;
-    sq_[kYY] += y * y;
-    sq_[kZY] += z * y;
-    sq_[kZZ] += z * z;
+    sq_.add(x, y, z);
   }
   void merge(const PlaneAccumulator& other);
   std::size_t count() const { return n_; }
@@ -55,21 +70,13 @@ class PlaneAccumulator {
   Eigen::Vector2d in_plane_sigma_m() const;
 
  private:
-  // Lower-triangle entries of Σ q qᵀ, q = p − shift.
-  static constexpr std::size_t kXX = 0, kYX = 1, kZX = 2, kYY = 3, kZY = 4, kZZ = 5;
-  /// Where entry (i, j), i ≥ j, is kept.
-  static constexpr std::size_t index(std::size_t i, std::size_t j) {
-    return j == 0 ? i : j == 1 ? 2 + i : kZZ;
-  }
   Eigen::Vector3d shift() const { return {shift_[0], shift_[1], shift_[2]}; }
   Eigen::Vector3d sum() const { return {sum_[0], sum_[1], sum_[2]}; }
-  /// Σ q qᵀ with the upper triangle mirrored from the lower.
-  Eigen::Matrix3d sum_sq() const;
 
   std::size_t n_ = 0;
   std::array<double, 3> shift_{};
   std::array<double, 3> sum_{};
-  std::array<double, 6> sq_{};
+  LowerOuterSums sq_;  // Σ q qᵀ, q = p − shift
 };
 
 }  // namespace helix::process
