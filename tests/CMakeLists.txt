@@ -81,7 +81,7 @@ function(helix_test name)
 endfunction()
 
 # Test folders mirror src/ layers; each has its own CMakeLists.txt of helix_test() lines.
-foreach(layer core io device acquire process web cli)
+foreach(layer core io device acquire process app web cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -12,9 +12,11 @@
 #include "core/error.hpp"
 #include "io/file_util.hpp"
 #include "io/preprocessed_text.hpp"
-#include "process/report.hpp"
-#include "process/scan_outputs.hpp"
-#include "process/scan_run.hpp"
+#include "app/pipeline_file.hpp"
+#include "app/report.hpp"
+#include "app/scan_outputs.hpp"
+#include "app/scan_run.hpp"
+#include "process/stage_registry.hpp"
 
 namespace helix::cli {
 
@@ -22,18 +24,6 @@ namespace {
 
 using process::PipelineOptions;
 using process::Stage;
-
-// Every stage's table with its options member in each of `o...` (the one list the flags, the
-// "given" record and the overlay walk, so a stage added here is added everywhere).
-template <class F, class... O>
-void each_table(F&& f, O&... o) {
-  f("Preprocessing (3.3.1)", process::PreprocessOptions::params(), o.preprocess...);
-  f("Noisy points (3.30-3.31)", process::NoiseOptions::params(), o.noise...);
-  f("Segmentation (3.2.2)", process::SegmentOptions::params(), o.segment...);
-  f("Triangulation (3.32-3.34)", process::TriangulateOptions::params(), o.triangulate...);
-  f("Sharp edges and corners", process::SharpFeatureOptions::params(), o.sharp_features...);
-  f("Line fitting (3.35-3.41)", process::LineFitOptions::params(), o.line_fit...);
-}
 
 // The segment table's method flag is --segment itself, which here also takes the method's
 // parameters (METHOD:k=v): not a table flag.
@@ -43,13 +33,15 @@ std::string given_key(const std::string& owner, const std::string& key) {
   return owner + "." + key;
 }
 
-// Copies from `flags` into `into` the members whose flags the command line set.
-template <class Opts>
-void overlay(const ParamTable<Opts>& table, Opts& into, const Opts& flags,
-             const std::set<std::string>& given) {
-  for (const auto& e : table.entries())
-    if (given.count(given_key(table.owner(), e.spec.key)))
-      std::visit([&](auto m) { into.*m = flags.*m; }, e.member);
+// Copies from `flags` into `into` the parameters whose flags the command line set.
+void overlay(PipelineOptions& into, PipelineOptions& flags, const std::set<std::string>& given) {
+  for (const process::StageDef* def : process::registered_stages()) {
+    if (!def->params) continue;
+    const std::vector<BoundParam> to = def->params->bind(into);
+    const std::vector<BoundParam> from = def->params->bind(flags);
+    for (std::size_t i = 0; i < to.size(); ++i)
+      if (given.count(given_key(def->params->owner(), to[i].spec->key))) copy_value(from[i], to[i]);
+  }
 }
 
 std::string create_output_dir(const std::string& dir) {
@@ -81,41 +73,36 @@ void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
   cmd.add_option("--segment", r.segment_spec,
                  "segmentation METHOD[:key=value,...], METHOD one of constant, dietmayer, santos, "
                  "lee, abd (e.g. dietmayer:c0_m=0.05)")
-      ->group("Segmentation (3.2.2)");
+      ->group(process::stage_def(Stage::segment).help_group);
   cmd.add_flag("--line-fit", r.line_fit,
                "fit a line per object and tour, project the points on it and re-mesh "
                "(mesh-linefit.ply)")
-      ->group("Line fitting (3.35-3.41)");
-  each_table([&](const char* group, const auto& table,
-                 auto& opts) { add_param_flags(cmd, opts, table, group, kOwnFlags); },
-             r.pipeline);
+      ->group(process::stage_def(Stage::line_fit).help_group);
+  for (const process::StageDef* def : process::registered_stages())
+    if (def->params) add_param_flags(cmd, def->params->bind(r.pipeline), def->help_group, kOwnFlags);
 }
 
 void note_given_flags(const CLI::App& cmd, ProcessRequest& r) {
   r.given_flags.clear();
-  each_table(
-      [&](const char*, const auto& table, const auto&) {
-        for (const auto& e : table.entries()) {
-          if (kOwnFlags.count(e.spec.flag)) continue;  // set through segment_spec instead
-          std::size_t n = 0;
-          for (const std::string& name : {"--" + e.spec.flag, "--no-" + e.spec.flag})
-            if (const CLI::Option* opt = cmd.get_option_no_throw(name)) n += opt->count();
-          if (n > 0) r.given_flags.insert(given_key(table.owner(), e.spec.key));
-        }
-      },
-      r.pipeline);
+  for (const process::StageDef* def : process::registered_stages()) {
+    if (!def->params) continue;
+    for (const BoundParam& p : def->params->bind(r.pipeline)) {
+      if (kOwnFlags.count(p.spec->flag)) continue;  // set through segment_spec instead
+      std::size_t n = 0;
+      for (const std::string& name : {"--" + p.spec->flag, "--no-" + p.spec->flag})
+        if (const CLI::Option* opt = cmd.get_option_no_throw(name)) n += opt->count();
+      if (n > 0) r.given_flags.insert(given_key(def->params->owner(), p.spec->key));
+    }
+  }
 }
 
 PipelineOptions resolve_pipeline(const ProcessRequest& r) {
   // The file (or the defaults), then every flag the command line set; --segment replaces the
   // segmentation options, with the segment flags given beside it on top.
   PipelineOptions o =
-      r.pipeline_file.empty() ? r.pipeline : process::read_pipeline_file(r.pipeline_file);
-  auto overlay_all = [&] {
-    each_table([&](const char*, const auto& table, auto& into,
-                   const auto& flags) { overlay(table, into, flags, r.given_flags); },
-               o, r.pipeline);
-  };
+      r.pipeline_file.empty() ? r.pipeline : app::read_pipeline_file(r.pipeline_file);
+  PipelineOptions flags = r.pipeline;  // bind() hands out mutable values; the flags are only read
+  auto overlay_all = [&] { overlay(o, flags, r.given_flags); };
   overlay_all();
   if (!r.segment_spec.empty()) {
     o.segment = process::parse_segment_spec(r.segment_spec);
@@ -128,8 +115,8 @@ PipelineOptions resolve_pipeline(const ProcessRequest& r) {
 
 nlohmann::ordered_json run_processing(const ProcessRequest& args) {
   const PipelineOptions options = resolve_pipeline(args);
-  ProgressBar progress("process", process::processing_steps(options) + 1);  // + writing
-  const process::ProcessedScan scan = process::process_scan(
+  ProgressBar progress("process", app::processing_steps(options) + 1);  // + writing
+  const app::ProcessedScan scan = app::process_scan(
       {args.input, args.rig}, options, [&](std::uint64_t done) { progress.update(done); });
 
   const std::filesystem::path dir(create_output_dir(args.output_dir));
@@ -139,19 +126,19 @@ nlohmann::ordered_json run_processing(const ProcessRequest& args) {
 
   const auto t = std::chrono::steady_clock::now();
   const auto in_dir = [&](const std::string& name) { return (dir / name).string(); };
-  for (const process::WrittenFile& f :
-       process::write_geometry_files(scan, in_dir, args.points_format, args.ascii))
+  for (const app::WrittenFile& f :
+       app::write_geometry_files(scan, in_dir, args.points_format, args.ascii))
     outputs[f.key] = f.path;
   if (scan.pre && args.write_preprocessed) {
     const std::string path = in_dir("preprocessed.txt");
     io::write_preprocessed_text(path, scan.grid());
     outputs["preprocessed"] = path;
   }
-  const double write_ms = process::ms_since(t);
+  const double write_ms = app::ms_since(t);
   progress.finish();
 
-  nlohmann::ordered_json report = process::processing_report(scan);
-  process::add_timing(report, {{"write", write_ms}});
+  nlohmann::ordered_json report = app::processing_report(scan);
+  app::add_timing(report, {{"write", write_ms}});
   report["outputs"] = std::move(outputs);
   io::write_file_atomically(report_path, [&](std::ostream& out) { out << report.dump(2) << '\n'; });
   return report;

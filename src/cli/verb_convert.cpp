@@ -20,7 +20,7 @@
 #include "io/raw_scan.hpp"
 #include "io/thesis_text.hpp"
 #include "process/pipeline.hpp"
-#include "process/preprocess.hpp"
+#include "process/preprocess/preprocess.hpp"
 
 namespace helix::cli {
 

@@ -37,6 +37,19 @@ struct ParamSpec {
 
 std::string_view to_string(ParamKind kind);
 
+/// One parameter bound to its value in an options object: how code that does not know the
+/// options' type (the stage registry's users: CLI flags, the "given flags" overlay) reads and
+/// sets it.
+struct BoundParam {
+  const ParamSpec* spec = nullptr;
+  std::variant<double*, int*, std::int64_t*, bool*, std::string*> value;
+};
+
+/// Copies the value of `from` into `to`, two bindings of one parameter (the same alternative).
+inline void copy_value(const BoundParam& from, const BoundParam& to) {
+  std::visit([&](auto* dst) { *dst = *std::get<decltype(dst)>(from.value); }, to.value);
+}
+
 /// Range text for messages and help: "[32, 50000] Hz".
 std::string describe_range(const ParamSpec& spec);
 
@@ -110,6 +123,14 @@ class ParamTable {
     for (const auto& e : entries_)
       if (e.spec.key == key) return &e;
     return nullptr;
+  }
+
+  /// Every entry bound to its member of `o`, in the table's order.
+  std::vector<BoundParam> bind(Options& o) const {
+    std::vector<BoundParam> bound;
+    for (const auto& e : entries_)
+      std::visit([&](auto m) { bound.push_back({&e.spec, &(o.*m)}); }, e.member);
+    return bound;
   }
 
   /// Throws Error(kind) naming the parameter when a value is outside its range or choices.

@@ -16,6 +16,12 @@ nlohmann::json ParamTable<Options>::to_json(const Options& o) const {
   return j;
 }
 
+// g++ 12 at -O3 warns (-Warray-bounds) that reading a member of another alternative's type lies
+// outside a small Options, on visit branches that are never taken for that entry.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
 template <class Options>
 nlohmann::json ParamTable<Options>::describe() const {
   static const Options defaults{};  // static: g++ 12 warns spuriously about a local here
@@ -36,5 +42,8 @@ nlohmann::json ParamTable<Options>::describe() const {
   }
   return list;
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 }  // namespace helix

@@ -1,25 +1,25 @@
+# Stages over the grid, grouped by the thesis' sections (3.3.1 preprocessing, 3.3.2.x the rest),
+# with the pipeline and the stage registry at the top. No file I/O and no report files here
+# (those are src/app/).
 helix_library(process
   SOURCES
-    preprocess.cpp
-    sample_stream.cpp
-    report.cpp
-    resolution.cpp
-    noise.cpp
-    plane_fit.cpp
-    breakpoints.cpp
-    segment_options.cpp
-    environment.cpp
-    inlier_parts.cpp
-    segment.cpp
-    triangulate.cpp
-    sharp_edges.cpp
-    line_fit.cpp
-    mixed_pixels.cpp
+    preprocess/preprocess.cpp
+    preprocess/sample_stream.cpp
+    preprocess/resolution.cpp
+    noise/noise.cpp
+    noise/mixed_pixels.cpp
+    segment/plane_fit.cpp
+    segment/breakpoints.cpp
+    segment/segment_options.cpp
+    segment/environment.cpp
+    segment/inlier_parts.cpp
+    segment/segment.cpp
+    segment/segment_report.cpp
+    mesh/triangulate.cpp
+    mesh/sharp_edges.cpp
+    mesh/line_fit.cpp
+    stage_registry.cpp
     pipeline.cpp
-    pipeline_report.cpp
-    segment_report.cpp
-    scan_run.cpp
-    scan_outputs.cpp
-  PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
+  PUBLIC_DEPS helix_core nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb
 )

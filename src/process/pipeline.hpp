@@ -15,30 +15,17 @@
 #include "core/grid.hpp"
 #include "core/mesh.hpp"
 #include "core/params.hpp"
-#include "process/line_fit.hpp"
-#include "process/noise.hpp"
-#include "process/preprocess.hpp"
-#include "process/resolution.hpp"
-#include "process/segment.hpp"
-#include "process/sharp_edges.hpp"
-#include "process/triangulate.hpp"
+#include "process/mesh/line_fit.hpp"
+#include "process/noise/noise.hpp"
+#include "process/preprocess/preprocess.hpp"
+#include "process/preprocess/resolution.hpp"
+#include "process/segment/segment.hpp"
+#include "process/mesh/sharp_edges.hpp"
+#include "process/mesh/triangulate.hpp"
+#include "process/stage.hpp"
+#include "process/stage_registry.hpp"
 
 namespace helix::process {
-
-/// The stages in the only order they can run (each needs the ones its inputs come from).
-enum class Stage { preprocess, resolution, noise, segment, triangulate, sharp_features, line_fit };
-
-/// "preprocess", "resolution", "noise", "segment", "triangulate", "sharp_features", "line_fit".
-std::string_view stage_name(Stage stage);
-/// The stage of that name, or nullopt.
-std::optional<Stage> stage_from_name(std::string_view name);
-
-/// The sharp-feature stage's one parameter (the angle between neighbouring triangles' normals).
-struct SharpFeatureOptions {
-  double angle_rad = 0.5;  ///< SPEC §4: normals differing by more than 0.5 rad
-
-  static const ParamTable<SharpFeatureOptions>& params();
-};
 
 /// Every stage's options and which stages run. Resolutions use triangulate.stepsize (Eq. 3.26's
 /// α = s × 2π/6152); the line-fit stage re-meshes with the triangulate options.
@@ -64,8 +51,10 @@ void validate(const PipelineOptions& options, const std::string& where = "pipeli
 /// ParamTable keys; unlisted stages do not run, unlisted keys keep their defaults. Errors are
 /// Error::usage naming `source`, the list index and the stage ("p.json[2] (noise)") and the key.
 PipelineOptions parse_pipeline(const nlohmann::json& list, const std::string& source);
-/// Reads and parses a pipeline file; a missing file or invalid JSON is Error::usage naming it.
-PipelineOptions read_pipeline_file(const std::string& path);
+/// Sets in `o` the options of one pipeline entry {"stage": NAME, KEY: VALUE...} and returns its
+/// stage. Errors are Error::usage naming `index` ("p.json[2]"), the stage and the key.
+Stage apply_pipeline_entry(PipelineOptions& o, const nlohmann::json& entry,
+                           const std::string& index);
 /// The options as a pipeline list that parse_pipeline reads back to the same options.
 nlohmann::json pipeline_to_json(const PipelineOptions& options);
 
@@ -78,6 +67,16 @@ struct PipelineResult {
   std::optional<std::vector<TourLine>> lines;
   std::optional<Mesh> mesh_linefit;  ///< re-meshed from the points projected on their lines
   std::vector<std::pair<std::string, double>> timing_ms;  ///< stage name → wall time, in run order
+};
+
+/// What a stage's run reads and writes: the grid, the options, the results so far.
+struct StageRun {
+  Grid& grid;
+  const PipelineOptions& options;
+  PipelineResult& result;
+  /// Noise compares each point with its immediate neighbours: the resolutions of stepsize 1 when
+  /// the mesh's stepsize is another (the resolution stage fills it then).
+  std::vector<TourResolution> resolution_step1;
 };
 
 /// Runs the grid stages of `options.stages` (all but preprocess) on `grid`, which gains the

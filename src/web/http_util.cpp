@@ -46,6 +46,13 @@ nlohmann::json body_object(const httplib::Request& req) {
   return j;
 }
 
+nlohmann::json body_json(const httplib::Request& req) {
+  if (req.body.empty()) return nullptr;
+  nlohmann::json j = nlohmann::json::parse(req.body, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw HttpError::bad_request("body", "the request body is not valid JSON");
+  return j;
+}
+
 nlohmann::json member_object(const nlohmann::json& j, const std::string& key) {
   auto it = j.find(key);
   if (it == j.end() || it->is_null()) return nlohmann::json::object();

@@ -22,6 +22,9 @@ void send_json(httplib::Response& res, const nlohmann::json& body, int status = 
 void send_error(httplib::Response& res, int status, const std::string& kind,
                 const std::string& where, const std::string& message);
 
+/// The body as JSON of any kind; an empty body is null. Throws HttpError 400 for malformed JSON.
+nlohmann::json body_json(const httplib::Request& req);
+
 /// The body as a JSON object; an empty body is `{}`. Throws HttpError 400 for malformed JSON or
 /// a non-object.
 nlohmann::json body_object(const httplib::Request& req);

@@ -5,19 +5,16 @@
 #include "core/acquisition_params.hpp"
 #include "core/params_json.hpp"
 #include "device/sim/sim_options.hpp"
-#include "process/pipeline.hpp"
+#include "process/stage_registry.hpp"
 
 namespace helix::web {
 
 nlohmann::json param_tables() {
-  return {{"acquisition", AcquisitionParams::params().describe()},
-          {"sim", sim::SimOptions::params().describe()},
-          {"preprocess", process::PreprocessOptions::params().describe()},
-          {"noise", process::NoiseOptions::params().describe()},
-          {"segment", process::SegmentOptions::params().describe()},
-          {"triangulate", process::TriangulateOptions::params().describe()},
-          {"sharp_features", process::SharpFeatureOptions::params().describe()},
-          {"line_fit", process::LineFitOptions::params().describe()}};
+  nlohmann::json tables = {{"acquisition", AcquisitionParams::params().describe()},
+                           {"sim", sim::SimOptions::params().describe()}};
+  for (const process::StageDef* def : process::registered_stages())
+    if (def->params) tables[def->name] = def->params->describe();
+  return tables;
 }
 
 }  // namespace helix::web

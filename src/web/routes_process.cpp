@@ -24,10 +24,10 @@ void add_process_routes(httplib::Server& http, ApiContext& ctx) {
             json_handler([&ctx](const httplib::Request& req, httplib::Response&) {
               const std::string id = path_match(req, 1);
               not_while_recording(ctx, id);
-              return nlohmann::json(ctx.processing.process(id, body_object(req)));
+              return nlohmann::json(ctx.processing.process(id, body_json(req)));
             }));
   http.Post(kScan + "/mesh", json_handler([&ctx](const httplib::Request& req, httplib::Response&) {
-              return ctx.processing.remesh(path_match(req, 1), body_object(req));
+              return ctx.processing.remesh(path_match(req, 1), body_json(req));
             }));
   http.Get(kScan + "/points\\.bin",
            json_handler([&ctx](const httplib::Request& req, httplib::Response& res) {

@@ -14,9 +14,9 @@
 #include "io/preprocessed_text.hpp"
 #include "io/raw_scan.hpp"
 #include "io/thesis_text.hpp"
-#include "process/report.hpp"
-#include "process/scan_outputs.hpp"
-#include "process/scan_run.hpp"
+#include "app/report.hpp"
+#include "app/scan_outputs.hpp"
+#include "app/scan_run.hpp"
 #include "web/geometry_bin.hpp"
 #include "web/http_error.hpp"
 #include "web/pipeline_json.hpp"
@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 /// found, and the report. Its mutex serialises re-meshing with readers of the grid.
 struct ScanProcessing::Kept {
   std::mutex mutex;
-  process::ProcessedScan scan;
+  app::ProcessedScan scan;
   nlohmann::ordered_json report;
 };
 
@@ -77,36 +77,22 @@ void write_report(const fs::path& path, const nlohmann::ordered_json& report) {
 
 }  // namespace
 
-process::PipelineOptions pipeline_from_json(const nlohmann::json& body,
-                                            process::PipelineOptions o) {
-  auto part = [&](const char* key, const auto& table, auto& into) {
-    if (auto it = body.find(key); it != body.end() && !it->is_null())
-      table.apply_json(into, *it, key);
-  };
-  part("preprocess", process::PreprocessOptions::params(), o.preprocess);
-  part("noise", process::NoiseOptions::params(), o.noise);
-  part("segment", process::SegmentOptions::params(), o.segment);
-  part("triangulate", process::TriangulateOptions::params(), o.triangulate);
-  part("sharp_features", process::SharpFeatureOptions::params(), o.sharp_features);
-  if (auto it = body.find("line_fit"); it != body.end() && !it->is_null()) {
-    bool on = false;
-    if (it->is_boolean()) {
-      on = it->get<bool>();
-    } else {
-      process::LineFitOptions::params().apply_json(o.line_fit, *it, "line_fit");
-      on = true;
-    }
-    o.stages = process::PipelineOptions::default_stages(on);
+process::PipelineOptions pipeline_from_json(const nlohmann::json& body) {
+  return body.is_null() ? process::PipelineOptions{} : process::parse_pipeline(body, "pipeline");
+}
+
+process::PipelineOptions remesh_from_json(const nlohmann::json& body,
+                                          process::PipelineOptions o) {
+  const std::string name(process::stage_name(process::Stage::triangulate));
+  if (!body.is_array())
+    throw Error::usage("pipeline", "a re-mesh is a pipeline list [{\"stage\": \"" + name +
+                                       "\", ...}], got a JSON " + std::string(body.type_name()));
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    const std::string index = "pipeline[" + std::to_string(i) + "]";
+    if (process::apply_pipeline_entry(o, body[i], index) != process::Stage::triangulate)
+      throw Error::usage(index, "a re-mesh takes only the '" + name + "' stage");
   }
-  for (auto it = body.begin(); it != body.end(); ++it) {
-    static const std::set<std::string> known = {"preprocess",  "noise",          "segment",
-                                                "triangulate", "sharp_features", "line_fit"};
-    if (!known.count(it.key()))
-      throw Error::usage(it.key(), "unknown part '" + it.key() +
-                                       "' (preprocess, noise, segment, triangulate, "
-                                       "sharp_features, line_fit)");
-  }
-  process::validate(o, "process");
+  process::validate(o, "pipeline");
   return o;
 }
 
@@ -123,19 +109,19 @@ std::shared_ptr<ScanProcessing::Kept> ScanProcessing::kept(const std::string& id
 }
 
 void ScanProcessing::write_outputs(const std::string& id, Kept& k) {
-  k.report = process::processing_report(k.scan);
+  k.report = app::processing_report(k.scan);
   const auto t = std::chrono::steady_clock::now();
   nlohmann::ordered_json outputs;
   outputs["report"] = kReportName;
   const auto in_folder = [&](const std::string& name) { return scans_.file(id, name).string(); };
-  for (const process::WrittenFile& f : process::write_geometry_files(k.scan, in_folder))
+  for (const app::WrittenFile& f : app::write_geometry_files(k.scan, in_folder))
     outputs[f.key] = f.name;
   std::error_code ec;
   fs::remove(scans_.file(id, "mesh.obj"), ec);  // a re-mesh makes the old export stale
   if (!k.scan.result.mesh_linefit) fs::remove(scans_.file(id, "mesh-linefit.ply"), ec);
   k.report["outputs"] = std::move(outputs);
   write_report(scans_.file(id, kReportName), k.report);
-  process::add_timing(k.report, {{"write", process::ms_since(t)}});
+  app::add_timing(k.report, {{"write", app::ms_since(t)}});
   write_report(scans_.file(id, kReportName), k.report);
 }
 
@@ -148,7 +134,7 @@ nlohmann::ordered_json ScanProcessing::process(const std::string& id, const nloh
 
   auto k = std::make_shared<Kept>();
   k->scan =
-      process::process_scan({recording.string(), /*rig=*/"", /*organized_ok=*/false}, options);
+      app::process_scan({recording.string(), /*rig=*/"", /*organized_ok=*/false}, options);
   k->scan.input.path = scans_.relative(id, kRecordingName);  // as the data folder names it
   write_outputs(id, *k);
 
@@ -167,14 +153,9 @@ nlohmann::json ScanProcessing::remesh(const std::string& id, const nlohmann::jso
   std::shared_ptr<Kept> k = kept(id);
   BusyGuard busy(mutex_, busy_, id);
   std::lock_guard lock(k->mutex);
-  nlohmann::json part = nlohmann::json::object();
-  if (body.contains("triangulate")) part["triangulate"] = body.at("triangulate");
-  for (auto it = body.begin(); it != body.end(); ++it)
-    if (it.key() != "triangulate")
-      throw Error::usage(it.key(), "a re-mesh takes only 'triangulate' options");
   // The stages after preprocessing again, on the kept grid: resolutions (and with them the
   // noise thresholds) follow the stepsize (Eq. 3.26), the triangles follow the constants.
-  process::rerun_pipeline(k->scan, pipeline_from_json(part, k->scan.options));
+  app::rerun_pipeline(k->scan, remesh_from_json(body, k->scan.options));
   write_outputs(id, *k);
   nlohmann::json timing = nlohmann::json::object();
   for (const auto& [stage, ms] : k->scan.result.timing_ms) timing[stage] = ms;

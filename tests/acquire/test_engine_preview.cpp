@@ -12,7 +12,7 @@
 #include "acquire/live_preview.hpp"
 #include "core/grid.hpp"
 #include "io/hxs_reader.hpp"
-#include "process/preprocess.hpp"
+#include "process/preprocess/preprocess.hpp"
 #include "test_engine_devices.hpp"
 
 namespace helix::acquire {

@@ -17,7 +17,7 @@
 #include "core/sample.hpp"
 #include "device/sim/scene/truth.hpp"
 #include "io/hxs_reader.hpp"
-#include "process/preprocess.hpp"
+#include "process/preprocess/preprocess.hpp"
 
 namespace helix {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "core/grid.hpp"
 #include "core/mesh.hpp"
-#include "process/resolution.hpp"
+#include "process/preprocess/resolution.hpp"
 
 namespace helix::test {
 

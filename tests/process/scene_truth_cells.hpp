@@ -15,7 +15,7 @@
 #include "core/grid.hpp"
 #include "device/sim/scene/truth.hpp"
 #include "io/hxs_reader.hpp"
-#include "process/preprocess.hpp"
+#include "process/preprocess/preprocess.hpp"
 
 namespace helix::testing {
 

@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "mesh_fixtures.hpp"
-#include "process/line_fit.hpp"
+#include "process/mesh/line_fit.hpp"
 
 namespace helix::process {
 namespace {

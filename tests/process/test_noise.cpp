@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "grid_fixtures.hpp"
-#include "process/noise.hpp"
-#include "process/resolution.hpp"
+#include "process/noise/noise.hpp"
+#include "process/preprocess/resolution.hpp"
 
 namespace helix::process {
 namespace {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "noise_truth.hpp"
-#include "process/noise.hpp"
-#include "process/resolution.hpp"
+#include "process/noise/noise.hpp"
+#include "process/preprocess/resolution.hpp"
 
 namespace helix::process {
 namespace {

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "process/pipeline.hpp"
-#include "process/pipeline_report.hpp"
+#include "app/pipeline_report.hpp"
 
 namespace helix::process {
 namespace {
@@ -231,7 +231,7 @@ TEST(PipelineRun, AStageNotListedDoesNotRunAndLeavesItsChannelAbsent) {
   ASSERT_EQ(r.timing_ms.size(), 2u);
 
   nlohmann::ordered_json report = {{"schema", "helixscan.report/1"}};
-  add_pipeline_sections(report, o, r);
+  app::add_pipeline_sections(report, o, r);
   EXPECT_TRUE(report.contains("resolution"));
   EXPECT_TRUE(report.contains("mesh"));
   EXPECT_FALSE(report["mesh"].contains("sharp_edges"));
@@ -259,7 +259,7 @@ TEST(PipelineReport, SectionsFollowTheSchemaInMillimetres) {
   const PipelineResult r = run_pipeline(scene.grid, o);
   nlohmann::ordered_json report = {{"schema", "helixscan.report/1"},
                                    {"timing_ms", {{"read", 1.0}}}};
-  add_pipeline_sections(report, o, r);
+  app::add_pipeline_sections(report, o, r);
   std::vector<std::string> keys;
   for (const auto& [k, v] : report.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"schema", "resolution", "noise", "segmentation",

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "process/plane_fit.hpp"
+#include "process/segment/plane_fit.hpp"
 
 namespace helix::process {
 namespace {

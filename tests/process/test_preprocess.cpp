@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/e2_unwrap.hpp"
-#include "process/preprocess.hpp"
+#include "process/preprocess/preprocess.hpp"
 
 namespace helix::process {
 namespace {

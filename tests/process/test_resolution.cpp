@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "grid_fixtures.hpp"
-#include "process/resolution.hpp"
+#include "process/preprocess/resolution.hpp"
 
 namespace helix::process {
 namespace {

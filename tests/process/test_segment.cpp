@@ -11,8 +11,8 @@
 
 #include "core/error.hpp"
 #include "core/params_json.hpp"
-#include "process/breakpoints.hpp"
-#include "process/segment.hpp"
+#include "process/segment/breakpoints.hpp"
+#include "process/segment/segment.hpp"
 #include "synthetic_scan.hpp"
 
 namespace helix::process {

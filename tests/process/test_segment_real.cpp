@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "io/organized_scan.hpp"
-#include "process/segment.hpp"
+#include "process/segment/segment.hpp"
 #include "shared_data.hpp"
 #include "synthetic_scan.hpp"
 

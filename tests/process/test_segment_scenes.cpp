@@ -6,7 +6,7 @@
 #include <map>
 #include <numbers>
 
-#include "process/segment.hpp"
+#include "process/segment/segment.hpp"
 #include "scene_truth_cells.hpp"
 
 namespace helix::process {

@@ -12,8 +12,8 @@
 #include "io/ply_writer.hpp"
 #include "io/point_cloud.hpp"
 #include "mesh_fixtures.hpp"
-#include "process/sharp_edges.hpp"
-#include "process/triangulate.hpp"
+#include "process/mesh/sharp_edges.hpp"
+#include "process/mesh/triangulate.hpp"
 
 namespace helix::process {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "process/slow_angle_trig.hpp"
+#include "process/preprocess/slow_angle_trig.hpp"
 
 namespace helix::process {
 namespace {

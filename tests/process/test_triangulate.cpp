@@ -10,7 +10,7 @@
 
 #include "core/error.hpp"
 #include "mesh_fixtures.hpp"
-#include "process/triangulate.hpp"
+#include "process/mesh/triangulate.hpp"
 
 namespace helix::process {
 namespace {

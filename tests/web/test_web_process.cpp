@@ -43,6 +43,18 @@ std::string record(httplib::Client& c, const std::string& scene) {
   return started.value("scan", std::string());
 }
 
+// The pipeline list of `--pipeline FILE` (docs/processing.md) that PROCESS DATA takes: the
+// default stages, triangulate with `tri`, line fitting when asked.
+json pipeline(const json& tri, bool line_fit = false) {
+  json list = json::array();
+  for (const char* stage :
+       {"preprocess", "resolution", "noise", "segment", "triangulate", "sharp_features"})
+    list.push_back({{"stage", stage}});
+  list[4].update(tri);
+  if (line_fit) list.push_back({{"stage", "line_fit"}});
+  return list;
+}
+
 TEST(WebProcess, RecordProcessDownloadRemesh) {
   TestServer s;
   auto c = s.client();
@@ -54,22 +66,30 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   // Before processing: no geometry, no re-mesh, no report.
   EXPECT_EQ(c->Get((base + "/points.bin").c_str())->status, 409);
   EXPECT_EQ(c->Get((base + "/report").c_str())->status, 404);
-  post_json(*c, base + "/mesh", {{"triangulate", {{"stepsize", 2}}}}, &status);
+  post_json(*c, base + "/mesh", json::array({{{"stage", "triangulate"}, {"stepsize", 2}}}), &status);
   EXPECT_EQ(status, 409);
   // Invalid processing parameters are refused naming the key.
   json bad =
-      json::parse(post_json(*c, base + "/process", {{"triangulate", {{"stepsize", 0}}}}, &status));
+      json::parse(post_json(*c, base + "/process", pipeline({{"stepsize", 0}}), &status));
   EXPECT_EQ(status, 400);
   EXPECT_NE(bad["error"]["message"].get<std::string>().find("stepsize"), std::string::npos);
-  post_json(*c, base + "/process", {{"noise", {{"method", "guess"}}}}, &status);
+  json noisy = pipeline(json::object());
+  noisy[2]["method"] = "guess";
+  post_json(*c, base + "/process", noisy, &status);
   EXPECT_EQ(status, 400);
-  post_json(*c, base + "/process", {{"colour", {}}}, &status);
+  const json unknown = json::parse(
+      post_json(*c, base + "/process", json::array({{{"stage", "colour"}}}), &status));
+  EXPECT_EQ(status, 400);
+  EXPECT_EQ(unknown["error"]["where"], "pipeline[0] (colour)");
+  EXPECT_NE(unknown["error"]["message"].get<std::string>().find("unknown stage 'colour'"),
+            std::string::npos);
+  // The other, older format (an object of stage parts) is no pipeline.
+  post_json(*c, base + "/process", {{"triangulate", {{"stepsize", 1}}}}, &status);
   EXPECT_EQ(status, 400);
   post_json(*c, "/api/scans/no-such-scan/process", json::object(), &status);
   EXPECT_EQ(status, 404);
 
-  const json report = json::parse(post_json(
-      *c, base + "/process", {{"triangulate", {{"stepsize", 1}}}, {"line_fit", true}}, &status));
+  const json report = json::parse(post_json(*c, base + "/process", pipeline({{"stepsize", 1}}, /*line_fit=*/true), &status));
   ASSERT_EQ(status, 200) << report.dump();
   EXPECT_EQ(report["schema"], "helixscan.report/1");
   EXPECT_EQ(report["input"]["format"], "hxs");
@@ -119,7 +139,9 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   // Re-mesh with stepsize 4 and the thesis' constants: the same mesh as processing afresh with
   // them, without re-sampling or re-reading.
   const json tri = {{"stepsize", 4}, {"horconst", 1.5}, {"verconst", 1.2}, {"diaconst", 1.5}};
-  const json remeshed = json::parse(post_json(*c, base + "/mesh", {{"triangulate", tri}}, &status));
+  json remesh = json::array({tri});
+  remesh[0]["stage"] = "triangulate";
+  const json remeshed = json::parse(post_json(*c, base + "/mesh", remesh, &status));
   ASSERT_EQ(status, 200) << remeshed.dump();
   EXPECT_EQ(remeshed["mesh"]["stepsize"], 4);
   EXPECT_GT(remeshed["mesh"]["triangles"].get<int>(), 0);
@@ -128,10 +150,10 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   mesh = c->Get((base + "/mesh.bin").c_str());
   EXPECT_EQ(word(mesh->body, 16), 4u);
   EXPECT_EQ(word(mesh->body, 12), remeshed["mesh"]["triangles"].get<std::uint32_t>());
-  post_json(*c, base + "/mesh", {{"noise", {{"method", "off"}}}}, &status);
+  post_json(*c, base + "/mesh", json::array({{{"stage", "noise"}, {"method", "off"}}}), &status);
   EXPECT_EQ(status, 400);  // a re-mesh changes the triangulation only
   const json fresh = json::parse(
-      post_json(*c, base + "/process", {{"triangulate", tri}, {"line_fit", true}}, &status));
+      post_json(*c, base + "/process", pipeline(tri, /*line_fit=*/true), &status));
   ASSERT_EQ(status, 200);
   EXPECT_EQ(fresh["mesh"], remeshed["mesh"]);
 }

@@ -8,6 +8,8 @@ import { emit, on, say, state } from './state.js';
 
 const STAGES = [['triangulate', 'Triangulation (3.3.2.4)'], ['noise', 'Noisy points (3.3.2.2)'], ['segment', 'Segmentation (3.3.2.3)'],
   ['sharp_features', 'Sharp edges and corners']];
+// The stages in the only order they run (GET /api/params has the tables of those with options).
+const PIPELINE = ['preprocess', 'resolution', 'noise', 'segment', 'triangulate', 'sharp_features', 'line_fit'];
 
 export async function initProcessPanel(panel) {
   const tables = await getJson('/api/params');
@@ -52,9 +54,12 @@ export async function initProcessPanel(panel) {
   async function process() {
     const scan = scanSelect.value;
     if (!scan) throw new Error('no recording to process: start sampling first');
-    const body = {};
-    for (const [stage, form] of Object.entries(forms)) { form.clearInvalid(); body[stage] = form.values(); }
-    if (lineForm) body.line_fit = lineFit.checked ? lineForm.values() : false;
+    // The pipeline list of `--pipeline FILE` (docs/processing.md): every stage in run order with
+    // its form's values; line fitting only when ticked.
+    for (const form of Object.values(forms)) form.clearInvalid();
+    const withLineFit = Boolean(lineForm && lineFit.checked);
+    const body = PIPELINE.filter((stage) => stage !== 'line_fit' || withLineFit)
+      .map((stage) => ({ stage, ...(stage === 'line_fit' ? lineForm.values() : forms[stage]?.values()) }));
     run.disabled = true;
     say(`processing ${scan}…`);
     const t0 = performance.now();
@@ -62,7 +67,7 @@ export async function initProcessPanel(panel) {
     run.disabled = false;
     timing.textContent = `processed in ${Math.round(performance.now() - t0)} ms: ${report.preprocess?.points ?? '?'} points, ` +
       `${report.objects?.length ?? 0} objects, ${report.mesh?.triangles ?? 0} triangles`;
-    state.result = { scan, report, lineFit: Boolean(body.line_fit), triangulate: body.triangulate };
+    state.result = { scan, report, lineFit: withLineFit, triangulate: forms.triangulate?.values() };
     say(`processed ${scan}`);
     emit('processed', state.result);
     refreshScans(scan).catch(() => {});

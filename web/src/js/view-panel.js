@@ -94,7 +94,7 @@ export function initViewPanel(panel, triangulateTable) {
     meshForm.clearInvalid();
     const scan = encodeURIComponent(state.result.scan);
     try {
-      const answer = await postJson(`/api/scans/${scan}/mesh`, { triangulate: meshForm.values() });
+      const answer = await postJson(`/api/scans/${scan}/mesh`, [{ stage: 'triangulate', ...meshForm.values() }]);
       if (state.result.report) state.result.report.mesh = answer.mesh;
     } catch (error) {
       meshForm.markInvalid(error.body?.error?.where, error.message);

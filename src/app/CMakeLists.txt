@@ -1,0 +1,12 @@
+# What runs a whole scan end to end, for the CLI and the web alike: reading it, the pipeline,
+# the report (SPEC §4.1) and the output files.
+helix_library(app
+  SOURCES
+    report.cpp
+    pipeline_report.cpp
+    pipeline_file.cpp
+    scan_run.cpp
+    scan_outputs.cpp
+  PUBLIC_DEPS helix_process helix_io nlohmann_json::nlohmann_json
+  PRIVATE_DEPS TBB::tbb
+)
