@@ -5,8 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include "noise_truth.hpp"
-#include "process/noise.hpp"
-#include "process/resolution.hpp"
+#include "process/noise/noise.hpp"
+#include "process/preprocess/resolution.hpp"
 
 namespace {
 

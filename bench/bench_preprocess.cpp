@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "process/preprocess.hpp"
+#include "process/preprocess/preprocess.hpp"
 #include "synthetic_scan.hpp"
 
 namespace {

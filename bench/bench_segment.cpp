@@ -9,7 +9,7 @@
 #include <random>
 
 #include "core/grid.hpp"
-#include "process/segment.hpp"
+#include "process/segment/segment.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/grid.hpp"
-#include "process/triangulate.hpp"
+#include "process/mesh/triangulate.hpp"
 
 #ifdef HELIX_BENCH_PCL
 #include <pcl/point_cloud.h>

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/acquisition_params.hpp"
-#include "process/preprocess.hpp"
+#include "process/preprocess/preprocess.hpp"
 
 namespace helix::test {
 
