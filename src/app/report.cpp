@@ -30,7 +30,8 @@ void add_timing(nlohmann::ordered_json& report, const StageTimes& timing_ms) {
 }
 
 nlohmann::ordered_json make_report(const ReportInput& input, const RigProfile& rig,
-                                   const process::PreprocessResult& pre, const StageTimes& timing_ms) {
+                                   const process::PreprocessResult& pre,
+                                   const StageTimes& timing_ms) {
   nlohmann::ordered_json report = head(input);
   report["rig"] = {{"profile", rig.name},
                    {"azimuth_counts_per_rev", rig.azimuth_counts_per_rev},

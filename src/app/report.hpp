@@ -36,7 +36,8 @@ struct ReportInput {
 
 /// The report of a raw helix scan up to preprocessing: schema, input, rig, preprocess, timing_ms.
 nlohmann::ordered_json make_report(const ReportInput& input, const RigProfile& rig,
-                                   const process::PreprocessResult& preprocess, const StageTimes& timing_ms);
+                                   const process::PreprocessResult& preprocess,
+                                   const StageTimes& timing_ms);
 
 /// The report of a real-sensor organized scan (no rig, no preprocessing): schema, input, and
 /// "grid" {rows, cols, helix, points} in place of "preprocess", then timing_ms.

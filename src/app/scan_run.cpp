@@ -3,10 +3,10 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "app/pipeline_report.hpp"
 #include "io/format_detect.hpp"
 #include "io/organized_scan.hpp"
 #include "io/raw_scan.hpp"
-#include "app/pipeline_report.hpp"
 
 namespace helix::app {
 

@@ -9,11 +9,11 @@
 #include <optional>
 #include <string>
 
+#include "app/report.hpp"
 #include "core/grid.hpp"
 #include "core/rig_profile.hpp"
 #include "process/pipeline.hpp"
 #include "process/preprocess/preprocess.hpp"
-#include "app/report.hpp"
 
 namespace helix::app {
 
@@ -27,10 +27,10 @@ struct ScanInput {
 /// A processed scan: its grid with the stages' channels, what the stages found, and the times.
 struct ProcessedScan {
   ReportInput input;
-  std::optional<RigProfile> rig;        ///< raw helix scans
+  std::optional<RigProfile> rig;                 ///< raw helix scans
   std::optional<process::PreprocessResult> pre;  ///< raw helix scans; its grid is the scan's grid
-  Grid organized;                       ///< a real-sensor organized scan's grid
-  StageTimes read_times;                ///< "read" and, for raw helix scans, "preprocess"
+  Grid organized;                                ///< a real-sensor organized scan's grid
+  StageTimes read_times;                         ///< "read" and, for raw helix scans, "preprocess"
   process::PipelineOptions options;              ///< of the last run_pipeline
   process::PipelineResult result;
 

@@ -9,10 +9,12 @@
 
 namespace helix::cli {
 
-std::string help_number(double v) { return fmt::format("{:.6g}", v); }
+std::string help_number(double v) {
+  return fmt::format("{:.6g}", v);
+}
 
-void add_param_flags(CLI::App& app, const std::vector<BoundParam>& params,
-                     const std::string& group, const std::set<std::string>& skip) {
+void add_param_flags(CLI::App& app, const std::vector<BoundParam>& params, const std::string& group,
+                     const std::set<std::string>& skip) {
   for (const BoundParam& p : params) {
     const ParamSpec& s = *p.spec;
     if (skip.count(s.flag)) continue;

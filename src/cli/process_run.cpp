@@ -7,15 +7,15 @@
 #include <chrono>
 #include <filesystem>
 
+#include "app/pipeline_file.hpp"
+#include "app/report.hpp"
+#include "app/scan_outputs.hpp"
+#include "app/scan_run.hpp"
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
 #include "io/file_util.hpp"
 #include "io/preprocessed_text.hpp"
-#include "app/pipeline_file.hpp"
-#include "app/report.hpp"
-#include "app/scan_outputs.hpp"
-#include "app/scan_run.hpp"
 #include "process/stage_registry.hpp"
 
 namespace helix::cli {
@@ -79,7 +79,8 @@ void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
                "(mesh-linefit.ply)")
       ->group(process::stage_def(Stage::line_fit).help_group);
   for (const process::StageDef* def : process::registered_stages())
-    if (def->params) add_param_flags(cmd, def->params->bind(r.pipeline), def->help_group, kOwnFlags);
+    if (def->params)
+      add_param_flags(cmd, def->params->bind(r.pipeline), def->help_group, kOwnFlags);
 }
 
 void note_given_flags(const CLI::App& cmd, ProcessRequest& r) {

@@ -91,9 +91,9 @@ PipelineResult run_pipeline(Grid& grid, const PipelineOptions& o,
     if (!def.run) continue;  // preprocessing: the caller's, before the grid exists
     const auto start = std::chrono::steady_clock::now();
     def.run(run);
-    r.timing_ms.emplace_back(
-        def.name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                      .count());
+    r.timing_ms.emplace_back(def.name, std::chrono::duration<double, std::milli>(
+                                           std::chrono::steady_clock::now() - start)
+                                           .count());
     if (on_stage_done) on_stage_done(stage);
   }
   return r;

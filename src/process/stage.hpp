@@ -51,12 +51,12 @@ struct StageDef {
   Stage stage = Stage::preprocess;
   std::string name;        ///< in the pipeline JSON, the report's timing_ms and messages
   std::string help_group;  ///< the CLI help's title for its flags (e.g. "Noisy points (3.30-3.31)")
-  std::optional<Stage> needs;   ///< the stage whose output it reads
-  bool on_by_default = true;    ///< in PipelineOptions::default_stages()
+  std::optional<Stage> needs;                 ///< the stage whose output it reads
+  bool on_by_default = true;                  ///< in PipelineOptions::default_stages()
   std::unique_ptr<const StageParams> params;  ///< null: no options of its own
   std::string why_no_options;                 ///< said when options are given to one without
-  void (*run)(StageRun&) = nullptr;  ///< null: runs before the grid exists (preprocessing)
-  ReportSection report = nullptr;    ///< null: no section of its own
+  void (*run)(StageRun&) = nullptr;           ///< null: runs before the grid exists (preprocessing)
+  ReportSection report = nullptr;             ///< null: no section of its own
 };
 
 }  // namespace helix::process

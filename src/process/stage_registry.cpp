@@ -24,8 +24,8 @@ const std::vector<const StageDef*>& registered_stages() {
 const StageDef& stage_def(Stage stage) {
   for (const StageDef* def : registered_stages())
     if (def->stage == stage) return *def;
-  throw Error::usage("stage registry", "stage " + std::to_string(static_cast<int>(stage)) +
-                                           " is not registered");
+  throw Error::usage("stage registry",
+                     "stage " + std::to_string(static_cast<int>(stage)) + " is not registered");
 }
 
 const StageDef* find_stage(std::string_view name) {
@@ -34,7 +34,9 @@ const StageDef* find_stage(std::string_view name) {
   return nullptr;
 }
 
-std::string_view stage_name(Stage stage) { return stage_def(stage).name; }
+std::string_view stage_name(Stage stage) {
+  return stage_def(stage).name;
+}
 
 std::optional<Stage> stage_from_name(std::string_view name) {
   const StageDef* def = find_stage(name);

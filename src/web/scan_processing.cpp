@@ -6,17 +6,17 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
-#include "io/cloud_writer.hpp"
-#include "io/file_util.hpp"
-#include "io/obj_writer.hpp"
-#include "io/cloud_view.hpp"
-#include "io/preprocessed_text.hpp"
-#include "io/raw_scan.hpp"
-#include "io/thesis_text.hpp"
 #include "app/report.hpp"
 #include "app/scan_outputs.hpp"
 #include "app/scan_run.hpp"
+#include "core/error.hpp"
+#include "io/cloud_view.hpp"
+#include "io/cloud_writer.hpp"
+#include "io/file_util.hpp"
+#include "io/obj_writer.hpp"
+#include "io/preprocessed_text.hpp"
+#include "io/raw_scan.hpp"
+#include "io/thesis_text.hpp"
 #include "web/geometry_bin.hpp"
 #include "web/http_error.hpp"
 #include "web/pipeline_json.hpp"
@@ -81,8 +81,7 @@ process::PipelineOptions pipeline_from_json(const nlohmann::json& body) {
   return body.is_null() ? process::PipelineOptions{} : process::parse_pipeline(body, "pipeline");
 }
 
-process::PipelineOptions remesh_from_json(const nlohmann::json& body,
-                                          process::PipelineOptions o) {
+process::PipelineOptions remesh_from_json(const nlohmann::json& body, process::PipelineOptions o) {
   const std::string name(process::stage_name(process::Stage::triangulate));
   if (!body.is_array())
     throw Error::usage("pipeline", "a re-mesh is a pipeline list [{\"stage\": \"" + name +
@@ -133,8 +132,7 @@ nlohmann::ordered_json ScanProcessing::process(const std::string& id, const nloh
   BusyGuard busy(mutex_, busy_, id);
 
   auto k = std::make_shared<Kept>();
-  k->scan =
-      app::process_scan({recording.string(), /*rig=*/"", /*organized_ok=*/false}, options);
+  k->scan = app::process_scan({recording.string(), /*rig=*/"", /*organized_ok=*/false}, options);
   k->scan.input.path = scans_.relative(id, kRecordingName);  // as the data folder names it
   write_outputs(id, *k);
 

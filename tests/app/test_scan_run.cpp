@@ -9,13 +9,13 @@
 #include <iterator>
 #include <vector>
 
+#include "app/pipeline_report.hpp"
+#include "app/scan_outputs.hpp"
+#include "app/scan_run.hpp"
 #include "core/error.hpp"
 #include "io/organized_scan.hpp"
 #include "io/ply_reader.hpp"
 #include "io/raw_scan.hpp"
-#include "app/pipeline_report.hpp"
-#include "app/scan_outputs.hpp"
-#include "app/scan_run.hpp"
 #include "shared_data.hpp"
 
 namespace helix::app {

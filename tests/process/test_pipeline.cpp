@@ -7,8 +7,8 @@
 #include <numbers>
 #include <set>
 
-#include "process/pipeline.hpp"
 #include "app/pipeline_report.hpp"
+#include "process/pipeline.hpp"
 
 namespace helix::process {
 namespace {

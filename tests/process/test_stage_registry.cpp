@@ -65,7 +65,8 @@ TEST(StageRegistry, EveryStageRoundTripsThroughThePipelineList) {
       std::visit(
           [&](auto* v) {
             using V = std::remove_cvref_t<decltype(*v)>;
-            if constexpr (std::is_same_v<V, bool>) *v = !*v;
+            if constexpr (std::is_same_v<V, bool>)
+              *v = !*v;
             else if constexpr (std::is_same_v<V, double>) {
               if (*v + 0.5 * (p.spec->max - *v) <= p.spec->max && std::isfinite(p.spec->max))
                 *v += 0.25 * (p.spec->max - *v);

@@ -19,11 +19,11 @@
 #include "device/sim/sim_device.hpp"
 #include "io/organized_scan.hpp"
 #include "io/uos3d_reader.hpp"
+#include "process/mesh/sharp_edges.hpp"
+#include "process/mesh/triangulate.hpp"
 #include "process/noise/noise.hpp"
 #include "process/preprocess/preprocess.hpp"
 #include "process/preprocess/resolution.hpp"
-#include "process/mesh/sharp_edges.hpp"
-#include "process/mesh/triangulate.hpp"
 #include "shared_data.hpp"
 
 namespace helix::process {

@@ -66,19 +66,19 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   // Before processing: no geometry, no re-mesh, no report.
   EXPECT_EQ(c->Get((base + "/points.bin").c_str())->status, 409);
   EXPECT_EQ(c->Get((base + "/report").c_str())->status, 404);
-  post_json(*c, base + "/mesh", json::array({{{"stage", "triangulate"}, {"stepsize", 2}}}), &status);
+  post_json(*c, base + "/mesh", json::array({{{"stage", "triangulate"}, {"stepsize", 2}}}),
+            &status);
   EXPECT_EQ(status, 409);
   // Invalid processing parameters are refused naming the key.
-  json bad =
-      json::parse(post_json(*c, base + "/process", pipeline({{"stepsize", 0}}), &status));
+  json bad = json::parse(post_json(*c, base + "/process", pipeline({{"stepsize", 0}}), &status));
   EXPECT_EQ(status, 400);
   EXPECT_NE(bad["error"]["message"].get<std::string>().find("stepsize"), std::string::npos);
   json noisy = pipeline(json::object());
   noisy[2]["method"] = "guess";
   post_json(*c, base + "/process", noisy, &status);
   EXPECT_EQ(status, 400);
-  const json unknown = json::parse(
-      post_json(*c, base + "/process", json::array({{{"stage", "colour"}}}), &status));
+  const json unknown =
+      json::parse(post_json(*c, base + "/process", json::array({{{"stage", "colour"}}}), &status));
   EXPECT_EQ(status, 400);
   EXPECT_EQ(unknown["error"]["where"], "pipeline[0] (colour)");
   EXPECT_NE(unknown["error"]["message"].get<std::string>().find("unknown stage 'colour'"),
@@ -89,7 +89,8 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   post_json(*c, "/api/scans/no-such-scan/process", json::object(), &status);
   EXPECT_EQ(status, 404);
 
-  const json report = json::parse(post_json(*c, base + "/process", pipeline({{"stepsize", 1}}, /*line_fit=*/true), &status));
+  const json report = json::parse(
+      post_json(*c, base + "/process", pipeline({{"stepsize", 1}}, /*line_fit=*/true), &status));
   ASSERT_EQ(status, 200) << report.dump();
   EXPECT_EQ(report["schema"], "helixscan.report/1");
   EXPECT_EQ(report["input"]["format"], "hxs");
@@ -152,8 +153,8 @@ TEST(WebProcess, RecordProcessDownloadRemesh) {
   EXPECT_EQ(word(mesh->body, 12), remeshed["mesh"]["triangles"].get<std::uint32_t>());
   post_json(*c, base + "/mesh", json::array({{{"stage", "noise"}, {"method", "off"}}}), &status);
   EXPECT_EQ(status, 400);  // a re-mesh changes the triangulation only
-  const json fresh = json::parse(
-      post_json(*c, base + "/process", pipeline(tri, /*line_fit=*/true), &status));
+  const json fresh =
+      json::parse(post_json(*c, base + "/process", pipeline(tri, /*line_fit=*/true), &status));
   ASSERT_EQ(status, 200);
   EXPECT_EQ(fresh["mesh"], remeshed["mesh"]);
 }

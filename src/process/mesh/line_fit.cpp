@@ -1,11 +1,12 @@
 #include "process/mesh/line_fit.hpp"
-#include "process/stage_params.hpp"
-#include "process/mesh/triangulate.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
+
+#include "process/mesh/triangulate.hpp"
+#include "process/stage_params.hpp"
 
 namespace helix::process {
 
@@ -160,12 +161,11 @@ void line_fit_section(nlohmann::ordered_json& report, const PipelineOptions& o,
                      {"direction", {l.direction.x(), l.direction.y()}},
                      {"rms_mm", l.rms_m * kMmPerM},
                      {"points", l.points}});
-  report["line_fit"] = {
-      {"lines", std::move(lines)},
-      {"mesh",
-       {{"stepsize", o.triangulate.stepsize},
-        {"vertices", r.mesh_linefit ? r.mesh_linefit->vertex_count() : 0},
-        {"triangles", r.mesh_linefit ? r.mesh_linefit->triangle_count() : 0}}}};
+  report["line_fit"] = {{"lines", std::move(lines)},
+                        {"mesh",
+                         {{"stepsize", o.triangulate.stepsize},
+                          {"vertices", r.mesh_linefit ? r.mesh_linefit->vertex_count() : 0},
+                          {"triangles", r.mesh_linefit ? r.mesh_linefit->triangle_count() : 0}}}};
 }
 
 }  // namespace

@@ -123,9 +123,9 @@ NoiseResult mark_noise(Grid& grid, std::span<const TourResolution> res, const No
 namespace {
 
 void run_noise(StageRun& s) {
-  const std::span<const TourResolution> res = s.options.triangulate.stepsize == 1
-                                                  ? std::span<const TourResolution>(s.result.resolution)
-                                                  : s.resolution_step1;
+  const std::span<const TourResolution> res =
+      s.options.triangulate.stepsize == 1 ? std::span<const TourResolution>(s.result.resolution)
+                                          : s.resolution_step1;
   s.result.noise = mark_noise(s.grid, res, s.options.noise);
 }
 

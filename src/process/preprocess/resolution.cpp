@@ -1,11 +1,12 @@
 #include "process/preprocess/resolution.hpp"
-#include "process/stage_params.hpp"
 
 #include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <cstdint>
 #include <string>
+
+#include "process/stage_params.hpp"
 
 namespace helix::process {
 

@@ -10,8 +10,8 @@
 #include <functional>
 #include <limits>
 
-#include "process/segment/breakpoints.hpp"
 #include "process/fixed_blocks.hpp"
+#include "process/segment/breakpoints.hpp"
 #include "process/segment/segment_cells.hpp"
 #include "process/segment/union_find.hpp"
 #include "process/stage_params.hpp"
@@ -210,7 +210,9 @@ SegmentResult segment(Grid& grid, const SegmentOptions& o) {
 
 namespace {
 
-void run_segment(StageRun& s) { s.result.segmentation = segment(s.grid, s.options.segment); }
+void run_segment(StageRun& s) {
+  s.result.segmentation = segment(s.grid, s.options.segment);
+}
 
 void segment_sections(nlohmann::ordered_json& report, const PipelineOptions&,
                       const PipelineResult& r) {

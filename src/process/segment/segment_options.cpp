@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
-
 namespace helix::process {
 
 const ParamTable<SegmentOptions>& SegmentOptions::params() {
