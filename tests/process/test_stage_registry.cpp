@@ -2,8 +2,10 @@
 // pipeline JSON, the CLI and the report need; the pipeline list round-trips through every stage.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <variant>
 
 #include "core/error.hpp"
 #include "process/pipeline.hpp"
@@ -71,7 +73,7 @@ TEST(StageRegistry, EveryStageRoundTripsThroughThePipelineList) {
               if (*v + 0.5 * (p.spec->max - *v) <= p.spec->max && std::isfinite(p.spec->max))
                 *v += 0.25 * (p.spec->max - *v);
             } else if constexpr (std::is_same_v<V, int> || std::is_same_v<V, std::int64_t>) {
-              if (*v + 1 <= p.spec->max) *v += 1;
+              if (static_cast<double>(*v) + 1 <= p.spec->max) *v += 1;
             }
           },
           p.value);

@@ -216,7 +216,8 @@ void run_segment(StageRun& s) {
 
 void segment_sections(nlohmann::ordered_json& report, const PipelineOptions&,
                       const PipelineResult& r) {
-  for (auto& [key, section] : segment_report(*r.segmentation).items()) report[key] = section;
+  nlohmann::ordered_json sections = segment_report(*r.segmentation);
+  for (auto& [key, section] : sections.items()) report[key] = std::move(section);
 }
 
 }  // namespace
