@@ -28,7 +28,7 @@
 #include "cli/heap_policy.hpp"
 #include "cli/process_run.hpp"
 #include "core/beam_geometry.hpp"
-#include "io/hxs_writer.hpp"
+#include "io/hxs/hxs_writer.hpp"
 #include "io/raw_scan.hpp"
 
 namespace {

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "io/file_util.hpp"
-#include "io/organized_scan.hpp"
-#include "io/ouster_reader.hpp"
-#include "io/pcd_reader.hpp"
-#include "io/sick_csv_reader.hpp"
-#include "io/uos3d_reader.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/sensors/ouster_reader.hpp"
+#include "io/cloud/pcd_reader.hpp"
+#include "io/sensors/sick_csv_reader.hpp"
+#include "io/sensors/uos3d_reader.hpp"
 
 namespace {
 

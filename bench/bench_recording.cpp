@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "io/file_util.hpp"
-#include "io/hxs_reader.hpp"
-#include "io/hxs_writer.hpp"
+#include "io/hxs/hxs_reader.hpp"
+#include "io/hxs/hxs_writer.hpp"
 
 namespace {
 

@@ -13,7 +13,7 @@
 
 #include "core/rig_profile.hpp"
 #include "core/huge_pages.hpp"
-#include "io/thesis_text.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace {
 

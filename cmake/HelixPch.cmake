@@ -5,7 +5,7 @@
 #
 #   HELIX_PCH_TESTS  every test executable (gtest, nlohmann/json, Eigen and the usual std headers).
 # The libraries have none: src/ files are compiled exactly as written (a force-included <iomanip>
-# makes std::quoted an ADL candidate next to helix::io's quoted() in src/io/ply_header.cpp).
+# makes std::quoted an ADL candidate next to helix::io's quoted() in src/io/cloud/ply_header.cpp).
 option(HELIX_PCH_TESTS "Test executables share one precompiled header" ON)
 
 set(HELIX_PCH_STD_HEADERS

@@ -6,7 +6,7 @@
 #include <span>
 
 #include "core/error.hpp"
-#include "io/ouster_reader.hpp"
+#include "io/sensors/ouster_reader.hpp"
 #include "organized_grid_checks.hpp"
 
 namespace {

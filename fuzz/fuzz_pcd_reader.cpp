@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "io/pcd_reader.hpp"
+#include "io/cloud/pcd_reader.hpp"
 #include "organized_grid_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

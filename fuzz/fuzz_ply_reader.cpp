@@ -6,8 +6,8 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "io/ply_reader.hpp"
-#include "io/ply_writer.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/cloud/ply_writer.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

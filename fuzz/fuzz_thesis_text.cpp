@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "io/thesis_text.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const helix::RigProfile rig = helix::default_rig_profile();

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "io/uos3d_reader.hpp"
+#include "io/sensors/uos3d_reader.hpp"
 #include "organized_grid_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -17,7 +17,7 @@
 
 #include "core/error.hpp"
 #include "core/sample.hpp"
-#include "io/thesis_text.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <deque>
 
-#include "io/hxs_format.hpp"
+#include "io/hxs/hxs_format.hpp"
 
 namespace helix::acquire {
 

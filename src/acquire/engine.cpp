@@ -9,7 +9,7 @@
 #include "acquire/durable_count.hpp"
 #include "core/error.hpp"
 #include "core/jump_counter.hpp"
-#include "io/hxs_writer.hpp"
+#include "io/hxs/hxs_writer.hpp"
 
 namespace helix::acquire {
 

@@ -11,7 +11,7 @@
 #include "cli/progress.hpp"
 #include "core/error.hpp"
 #include "io/file_util.hpp"
-#include "io/preprocessed_text.hpp"
+#include "io/thesis/preprocessed_text.hpp"
 #include "process/report.hpp"
 #include "process/scan_outputs.hpp"
 #include "process/scan_run.hpp"

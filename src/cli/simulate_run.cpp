@@ -20,8 +20,8 @@
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/scene/truth.hpp"
 #include "device/sim/sim_device.hpp"
-#include "io/hxs_writer.hpp"
-#include "io/thesis_text.hpp"
+#include "io/hxs/hxs_writer.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace helix::cli {
 

@@ -9,16 +9,14 @@
 
 #include "cli/common.hpp"
 #include "cli/verbs.hpp"
-#include "core/e2_unwrap.hpp"
 #include "core/error.hpp"
-#include "core/jump_counter.hpp"
+#include "io/cloud/ply_summary.hpp"
 #include "io/format_detect.hpp"
-#include "io/hxs_reader.hpp"
-#include "io/hxs_summary.hpp"
-#include "io/organized_scan.hpp"
-#include "io/organized_summary.hpp"
-#include "io/ply_reader.hpp"
-#include "io/thesis_text.hpp"
+#include "io/hxs/hxs_reader.hpp"
+#include "io/hxs/hxs_summary.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/sensors/organized_summary.hpp"
+#include "io/thesis/thesis_summary.hpp"
 
 namespace helix::cli {
 
@@ -129,54 +127,6 @@ void print_recording(const nlohmann::json& s) {
   print_recovery(s);
 }
 
-// Thesis text: its layout, value ranges and the jump check of Eq. 3.20 (default rig).
-nlohmann::json text_summary(const io::ThesisText& t, const std::string& path) {
-  nlohmann::json columns = nlohmann::json::array();
-  for (auto c : t.columns) columns.push_back(std::string(io::column_name(c)));
-  nlohmann::json j = {{"file", path},
-                      {"bytes", std::filesystem::file_size(path)},
-                      {"format", "thesis_text"},
-                      {"samples", t.samples.size()},
-                      {"columns", columns},
-                      {"columns_from_header", t.columns_from_header},
-                      {"has_temperature", t.has_temperature},
-                      {"header_lines", t.header_lines},
-                      {"comment_lines", t.comment_lines},
-                      {"blank_lines", t.blank_lines},
-                      {"first_data_line", t.first_data_line}};
-  if (t.samples.empty()) return j;
-  double r_min = t.samples[0].range_m, r_max = r_min;
-  // E2 runs through 0° where the mirror passes its index: its extent is the arc swept, unwrapped
-  // along the stream (345° .. 15°, 30° of mirror), not min..max of the values (0° .. 359.99°).
-  E2Unwrapper unwrap_e2;
-  double e2_min = unwrap_e2(t.samples[0].e2_deg), e2_max = e2_min;
-  int a_min = 255, a_max = 0;
-  for (const Sample& s : t.samples) {
-    r_min = std::min(r_min, s.range_m);
-    r_max = std::max(r_max, s.range_m);
-    const double e2 = unwrap_e2(s.e2_deg);
-    e2_min = std::min(e2_min, e2);
-    e2_max = std::max(e2_max, e2);
-    a_min = std::min<int>(a_min, s.amplitude);
-    a_max = std::max<int>(a_max, s.amplitude);
-  }
-  JumpCounter counter(static_cast<std::uint32_t>(default_rig_profile().azimuth_counts_per_rev), 20);
-  counter.add(t.samples);
-  const JumpReport& jumps = counter.report();
-  j["range_mm"] = {r_min * 1000.0, r_max * 1000.0};
-  const double sweep_deg = e2_max - e2_min;
-  j["e2_deg"] = sweep_deg >= 360.0
-                    ? nlohmann::json::array({0.0, 360.0})
-                    : nlohmann::json::array({reduce_e2_deg(e2_min), reduce_e2_deg(e2_max)});
-  j["e2_sweep_deg"] = sweep_deg;
-  j["amplitude"] = {a_min, a_max};
-  j["tours"] = jumps.tours;
-  j["jumps"] = jumps.jumps;
-  j["max_jump_counts"] = jumps.max_jump_counts;
-  j["jump_positions"] = jumps.positions;
-  return j;
-}
-
 void print_text(const nlohmann::json& s) {
   fmt::print("file            {} ({} bytes)\n", s.at("file").get<std::string>(),
              s.at("bytes").get<std::uint64_t>());
@@ -197,29 +147,11 @@ void print_text(const nlohmann::json& s) {
   const double e2_from = s["e2_deg"][0].get<double>(), e2_to = s["e2_deg"][1].get<double>();
   fmt::print("E2 angle        {:.6f} .. {:.6f} deg ({:.6f} deg of mirror turn{})\n", e2_from, e2_to,
              s["e2_sweep_deg"].get<double>(), e2_from > e2_to ? ", through the index at 0" : "");
-  fmt::print("amplitude       {} .. {}\n", s["amplitude"][0].get<int>(), s["amplitude"][1].get<int>());
+  fmt::print("amplitude       {} .. {}\n", s["amplitude"][0].get<int>(),
+             s["amplitude"][1].get<int>());
   fmt::print("tours           {}\n", s.at("tours").get<std::uint64_t>());
   fmt::print("jumps           {} (largest {} counts; Eq. 3.20 with 6152 counts/rev)\n",
              s.at("jumps").get<std::uint64_t>(), s.at("max_jump_counts").get<std::uint32_t>());
-}
-
-nlohmann::json ply_summary(const io::PlyData& ply, const std::string& path) {
-  static constexpr const char* kFormats[] = {"ascii", "binary_little_endian", "binary_big_endian"};
-  nlohmann::json elements = nlohmann::json::array();
-  for (const auto& e : ply.header.elements) {
-    nlohmann::json props = nlohmann::json::array();
-    for (const auto& p : e.properties) props.push_back(p.name);
-    elements.push_back({{"name", e.name}, {"count", e.count}, {"properties", props}});
-  }
-  return {{"file", path},
-          {"bytes", std::filesystem::file_size(path)},
-          {"format", "ply"},
-          {"encoding", kFormats[static_cast<int>(ply.header.format)]},
-          {"elements", elements},
-          {"comments", ply.header.comments},
-          {"vertices", ply.vertices.size()},
-          {"faces", ply.faces},
-          {"triangles", ply.triangles.size()}};
 }
 
 void print_ply(const nlohmann::json& s) {
@@ -285,9 +217,10 @@ int inspect(const InspectOptions& o) {
                        "not a file helixscan reads: expected a .hxs recording, the "
                        "thesis' acquisition text, PLY, or a real-sensor scan (3DTK .3d, Ouster "
                        "pcap with its .json, PCD, SICK scan CSV)");
-  const nlohmann::json summary = format == io::FileFormat::ply
-                                     ? ply_summary(io::read_ply(o.file), o.file)
-                                     : text_summary(io::read_thesis_text(o.file, default_rig_profile()), o.file);
+  const nlohmann::json summary =
+      format == io::FileFormat::ply
+          ? io::ply_summary(io::read_ply(o.file), o.file)
+          : io::thesis_text_summary(io::read_thesis_text(o.file, default_rig_profile()), o.file);
   if (o.json)
     print_json(summary);
   else if (format == io::FileFormat::ply)

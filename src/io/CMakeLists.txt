@@ -1,42 +1,46 @@
+# The file formats, one subfolder per family (docs/formats.md); one library, helix_io.
 helix_library(io
   SOURCES
+    # shared: whole-file reads and atomic writes, format detection, the raw-scan front door
     file_util.cpp
     raw_scan.cpp
     format_detect.cpp
-    hxs_format.cpp
-    hxs_summary.cpp
-    hxs_reader.cpp
-    hxs_writer.cpp
-    # thesis text formats, point clouds (PLY/OBJ/PCD/XYZ)
     text_scan.cpp
-    thesis_text.cpp
-    thesis_text_writer.cpp
-    preprocessed_text.cpp
-    point_cloud.cpp
-    cloud_view.cpp
-    ply_header.cpp
-    ply_reader.cpp
-    ply_writer.cpp
-    obj_writer.cpp
-    pcd_writer.cpp
-    xyz_writer.cpp
-    cloud_writer.cpp
-    # real-sensor organized scans (docs/formats.md "Real-sensor scans read by helixscan")
-    uos3d_reader.cpp
-    pcap_reader.cpp
-    ouster_metadata.cpp
-    ouster_reader.cpp
-    pcd_header.cpp
-    pcd_reader.cpp
-    pcd_grid.cpp
-    sick_csv_reader.cpp
-    organized_scan.cpp
-    organized_summary.cpp
+    # hxs/: helixscan recordings (chunked, checksummed)
+    hxs/hxs_format.cpp
+    hxs/hxs_summary.cpp
+    hxs/hxs_reader.cpp
+    hxs/hxs_writer.cpp
+    # thesis/: the thesis' acquisition text and preprocessed text
+    thesis/thesis_text.cpp
+    thesis/thesis_text_writer.cpp
+    thesis/thesis_summary.cpp
+    thesis/preprocessed_text.cpp
+    # cloud/: point clouds and meshes (PLY, OBJ, PCD, XYZ/CSV)
+    cloud/point_cloud.cpp
+    cloud/cloud_view.cpp
+    cloud/ply_header.cpp
+    cloud/ply_reader.cpp
+    cloud/ply_summary.cpp
+    cloud/ply_writer.cpp
+    cloud/obj_writer.cpp
+    cloud/pcd_writer.cpp
+    cloud/xyz_writer.cpp
+    cloud/cloud_writer.cpp
+    cloud/pcd_header.cpp
+    cloud/pcd_reader.cpp
+    cloud/pcd_grid.cpp
+    # sensors/: real-sensor organized scans (docs/formats.md "Real-sensor scans read by helixscan")
+    sensors/uos3d_reader.cpp
+    sensors/pcap_reader.cpp
+    sensors/ouster_metadata.cpp
+    sensors/ouster_reader.cpp
+    sensors/sick_csv_reader.cpp
+    sensors/organized_scan.cpp
+    sensors/organized_summary.cpp
   PUBLIC_DEPS helix_core
   PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf TBB::tbb
 )
 # Unity batches: the readers and writers parse the same std, core and JSON headers; a batch parses
-# them once. A file stays apart when a helper of its anonymous namespace has the name and
-# signature of one in its batch (preprocessed_text.cpp's fail(), as thesis_text.cpp's).
+# them once.
 set_target_properties(helix_io PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-set_source_files_properties(preprocessed_text.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

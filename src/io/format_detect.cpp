@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/hxs_format.hpp"
-#include "io/organized_scan.hpp"
+#include "io/hxs/hxs_format.hpp"
+#include "io/sensors/organized_scan.hpp"
 
 namespace helix::io {
 

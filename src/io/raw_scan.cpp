@@ -1,9 +1,9 @@
 #include "io/raw_scan.hpp"
 
 #include "core/error.hpp"
-#include "io/hxs_reader.hpp"
-#include "io/organized_scan.hpp"
-#include "io/thesis_text.hpp"
+#include "io/hxs/hxs_reader.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace helix::io {
 

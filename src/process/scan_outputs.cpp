@@ -2,9 +2,9 @@
 
 #include <tbb/parallel_for_each.h>
 
-#include "io/cloud_view.hpp"
-#include "io/cloud_writer.hpp"
-#include "io/ply_writer.hpp"
+#include "io/cloud/cloud_view.hpp"
+#include "io/cloud/cloud_writer.hpp"
+#include "io/cloud/ply_writer.hpp"
 
 namespace helix::process {
 

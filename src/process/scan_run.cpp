@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/format_detect.hpp"
-#include "io/organized_scan.hpp"
+#include "io/sensors/organized_scan.hpp"
 #include "io/raw_scan.hpp"
 #include "process/pipeline_report.hpp"
 

@@ -7,13 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "io/cloud_writer.hpp"
+#include "io/cloud/cloud_writer.hpp"
 #include "io/file_util.hpp"
-#include "io/obj_writer.hpp"
-#include "io/cloud_view.hpp"
-#include "io/preprocessed_text.hpp"
+#include "io/cloud/obj_writer.hpp"
+#include "io/cloud/cloud_view.hpp"
+#include "io/thesis/preprocessed_text.hpp"
 #include "io/raw_scan.hpp"
-#include "io/thesis_text.hpp"
+#include "io/thesis/thesis_text.hpp"
 #include "process/report.hpp"
 #include "process/scan_outputs.hpp"
 #include "process/scan_run.hpp"

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 
 namespace {
 

@@ -13,7 +13,7 @@
 
 #include "acquire/engine.hpp"
 #include "core/error.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 #include "test_engine_devices.hpp"
 
 namespace helix::acquire {

@@ -11,7 +11,7 @@
 #include "acquire/engine.hpp"
 #include "acquire/live_preview.hpp"
 #include "core/grid.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 #include "process/preprocess.hpp"
 #include "test_engine_devices.hpp"
 

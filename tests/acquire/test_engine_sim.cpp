@@ -13,7 +13,7 @@
 
 #include "acquire/device_spec.hpp"
 #include "acquire/engine.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 
 namespace helix::acquire {
 namespace {

@@ -10,7 +10,7 @@
 #include "acquire/measure.hpp"
 #include "core/error.hpp"
 #include "device/sim/sim_device.hpp"
-#include "io/thesis_text.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace helix::acquire {
 namespace {

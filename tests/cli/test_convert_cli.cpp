@@ -3,9 +3,9 @@
 #include <filesystem>
 
 #include "cli/cli_run.hpp"
-#include "io/hxs_reader.hpp"
-#include "io/ply_reader.hpp"
-#include "io/thesis_text.hpp"
+#include "io/hxs/hxs_reader.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/thesis/thesis_text.hpp"
 #include "shared_data.hpp"
 
 namespace helix {

@@ -16,7 +16,7 @@
 #include "core/grid.hpp"
 #include "core/sample.hpp"
 #include "device/sim/scene/truth.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 #include "process/preprocess.hpp"
 
 namespace helix {

@@ -11,7 +11,7 @@
 #include <set>
 
 #include "cli/cli_run.hpp"
-#include "io/ply_reader.hpp"
+#include "io/cloud/ply_reader.hpp"
 #include "shared_data.hpp"
 
 namespace helix {

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_run.hpp"
-#include "io/ply_reader.hpp"
-#include "io/preprocessed_text.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/thesis/preprocessed_text.hpp"
 #include "shared_data.hpp"
 
 namespace helix {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "cli/cli_run.hpp"
-#include "io/organized_scan.hpp"
-#include "io/ply_reader.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/cloud/ply_reader.hpp"
 #include "shared_data.hpp"
 
 namespace helix {

@@ -4,7 +4,7 @@
 
 #include "cli/cli_run.hpp"
 #include "device/sim/scene/truth.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 
 namespace helix {
 namespace {

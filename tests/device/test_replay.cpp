@@ -7,9 +7,9 @@
 #include "core/error.hpp"
 #include "device/replay/replay_device.hpp"
 #include "io/hxs_fixture.hpp"
-#include "io/hxs_reader.hpp"
-#include "io/hxs_writer.hpp"
-#include "io/thesis_text.hpp"
+#include "io/hxs/hxs_reader.hpp"
+#include "io/hxs/hxs_writer.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace helix::replay {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "io/file_util.hpp"
-#include "io/hxs_writer.hpp"
+#include "io/hxs/hxs_writer.hpp"
 
 namespace helix::io::test {
 

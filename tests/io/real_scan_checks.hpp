@@ -14,9 +14,10 @@
 #include <vector>
 
 #include "core/grid.hpp"
-#include "io/ply_reader.hpp"
-#include "io/ply_writer.hpp"
-#include "io/point_cloud.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/cloud/ply_writer.hpp"
+#include "io/cloud/cloud_view.hpp"
+#include "io/cloud/point_cloud.hpp"
 #include "io_test_util.hpp"
 #include "shared_data.hpp"
 

@@ -4,11 +4,11 @@
 #include <cstring>
 #include <sstream>
 
-#include "io/cloud_writer.hpp"
-#include "io/obj_writer.hpp"
-#include "io/pcd_writer.hpp"
-#include "io/ply_reader.hpp"
-#include "io/xyz_writer.hpp"
+#include "io/cloud/cloud_writer.hpp"
+#include "io/cloud/obj_writer.hpp"
+#include "io/cloud/pcd_writer.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/cloud/xyz_writer.hpp"
 #include "io_test_util.hpp"
 
 namespace helix::io {

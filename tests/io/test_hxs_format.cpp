@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "io/byte_order.hpp"
 #include "io/hxs_fixture.hpp"
-#include "io/hxs_format.hpp"
+#include "io/hxs/hxs_format.hpp"
 
 namespace helix::io {
 namespace {

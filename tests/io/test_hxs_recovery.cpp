@@ -5,7 +5,7 @@
 #include "core/error.hpp"
 #include "io/byte_order.hpp"
 #include "io/hxs_fixture.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 
 namespace helix::io {
 namespace {

@@ -4,8 +4,8 @@
 
 #include "core/error.hpp"
 #include "io/hxs_fixture.hpp"
-#include "io/hxs_reader.hpp"
-#include "io/hxs_writer.hpp"
+#include "io/hxs/hxs_reader.hpp"
+#include "io/hxs/hxs_writer.hpp"
 
 namespace helix::io {
 namespace {

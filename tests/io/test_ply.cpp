@@ -7,8 +7,8 @@
 #include <random>
 #include <sstream>
 
-#include "io/ply_reader.hpp"
-#include "io/ply_writer.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/cloud/ply_writer.hpp"
 #include "io_test_util.hpp"
 
 namespace helix::io {

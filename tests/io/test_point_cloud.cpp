@@ -5,12 +5,12 @@
 #include <functional>
 #include <sstream>
 
-#include "io/cloud_view.hpp"
-#include "io/obj_writer.hpp"
-#include "io/pcd_writer.hpp"
-#include "io/ply_writer.hpp"
-#include "io/point_cloud.hpp"
-#include "io/xyz_writer.hpp"
+#include "io/cloud/cloud_view.hpp"
+#include "io/cloud/obj_writer.hpp"
+#include "io/cloud/pcd_writer.hpp"
+#include "io/cloud/ply_writer.hpp"
+#include "io/cloud/point_cloud.hpp"
+#include "io/cloud/xyz_writer.hpp"
 #include "io_test_util.hpp"
 
 namespace helix::io {

@@ -4,7 +4,7 @@
 #include <random>
 #include <sstream>
 
-#include "io/preprocessed_text.hpp"
+#include "io/thesis/preprocessed_text.hpp"
 #include "io_test_util.hpp"
 
 namespace helix::io {

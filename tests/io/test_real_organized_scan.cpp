@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "io/organized_scan.hpp"
+#include "io/sensors/organized_scan.hpp"
 #include "real_scan_checks.hpp"
 
 namespace helix::io {

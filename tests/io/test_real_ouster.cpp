@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "io/file_util.hpp"
-#include "io/ouster_reader.hpp"
-#include "io/pcap_reader.hpp"
+#include "io/sensors/ouster_reader.hpp"
+#include "io/sensors/pcap_reader.hpp"
 #include "pcap_builder.hpp"
 #include "real_scan_checks.hpp"
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "io/pcd_reader.hpp"
-#include "io/pcd_writer.hpp"
+#include "io/cloud/pcd_reader.hpp"
+#include "io/cloud/pcd_writer.hpp"
 #include "real_scan_checks.hpp"
 
 namespace helix::io {

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include "io/sick_csv_reader.hpp"
+#include "io/sensors/sick_csv_reader.hpp"
 #include "real_scan_checks.hpp"
 
 namespace helix::io {

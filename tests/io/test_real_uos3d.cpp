@@ -5,7 +5,7 @@
 #include <numbers>
 #include <unordered_set>
 
-#include "io/uos3d_reader.hpp"
+#include "io/sensors/uos3d_reader.hpp"
 #include "real_scan_checks.hpp"
 
 namespace helix::io {

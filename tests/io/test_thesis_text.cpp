@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "io/thesis_text.hpp"
+#include "io/thesis/thesis_text.hpp"
 #include "io_test_util.hpp"
 
 namespace helix::io {

@@ -3,8 +3,8 @@
 // `process` reads) keeps the scanner's frame, where every stage's beams start at the origin.
 #include <gtest/gtest.h>
 
-#include "io/organized_scan.hpp"
-#include "io/uos3d_reader.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/sensors/uos3d_reader.hpp"
 #include "real_scan_checks.hpp"
 
 namespace helix::io {

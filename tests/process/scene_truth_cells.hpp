@@ -14,7 +14,7 @@
 #include "cli/cli_run.hpp"
 #include "core/grid.hpp"
 #include "device/sim/scene/truth.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 #include "process/preprocess.hpp"
 
 namespace helix::testing {

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/organized_scan.hpp"
-#include "io/ply_reader.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/cloud/ply_reader.hpp"
 #include "io/raw_scan.hpp"
 #include "process/pipeline_report.hpp"
 #include "process/scan_outputs.hpp"

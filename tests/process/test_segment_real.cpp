@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/organized_scan.hpp"
+#include "io/sensors/organized_scan.hpp"
 #include "process/segment.hpp"
 #include "shared_data.hpp"
 #include "synthetic_scan.hpp"

@@ -8,9 +8,9 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "io/ply_reader.hpp"
-#include "io/ply_writer.hpp"
-#include "io/point_cloud.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/cloud/ply_writer.hpp"
+#include "io/cloud/point_cloud.hpp"
 #include "mesh_fixtures.hpp"
 #include "process/sharp_edges.hpp"
 #include "process/triangulate.hpp"

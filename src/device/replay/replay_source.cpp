@@ -4,8 +4,8 @@
 
 #include "core/error.hpp"
 #include "io/format_detect.hpp"
-#include "io/hxs_reader.hpp"
-#include "io/thesis_text.hpp"
+#include "io/hxs/hxs_reader.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace helix::replay {
 

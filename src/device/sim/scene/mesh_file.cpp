@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/file_util.hpp"
-#include "io/ply_reader.hpp"
+#include "io/cloud/ply_reader.hpp"
 
 namespace helix::sim {
 
