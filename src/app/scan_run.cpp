@@ -5,7 +5,7 @@
 
 #include "app/pipeline_report.hpp"
 #include "io/format_detect.hpp"
-#include "io/organized_scan.hpp"
+#include "io/sensors/organized_scan.hpp"
 #include "io/raw_scan.hpp"
 
 namespace helix::app {

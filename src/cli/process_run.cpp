@@ -15,7 +15,7 @@
 #include "cli/progress.hpp"
 #include "core/error.hpp"
 #include "io/file_util.hpp"
-#include "io/preprocessed_text.hpp"
+#include "io/thesis/preprocessed_text.hpp"
 #include "process/stage_registry.hpp"
 
 namespace helix::cli {

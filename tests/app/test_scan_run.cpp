@@ -13,8 +13,8 @@
 #include "app/scan_outputs.hpp"
 #include "app/scan_run.hpp"
 #include "core/error.hpp"
-#include "io/organized_scan.hpp"
-#include "io/ply_reader.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/cloud/ply_reader.hpp"
 #include "io/raw_scan.hpp"
 #include "shared_data.hpp"
 
