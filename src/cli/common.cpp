@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
@@ -10,6 +12,31 @@
 namespace helix::cli {
 
 std::string help_number(double v) { return fmt::format("{:.6g}", v); }
+
+double read_number_flag(const std::string& text, const ParamSpec& spec) {
+  const std::string flag = "--" + spec.flag;
+  auto refuse = [&](const std::string& why) -> double {
+    throw CLI::ValidationError(flag, why + "; expected " + describe_range(spec));
+  };
+  if (text.empty()) return refuse("an empty value is not a number");
+  const char* first = text.data();
+  const char* last = first + text.size();
+  double v = 0;
+  if (spec.kind == ParamKind::integer) {
+    long long i = 0;
+    const auto [end, ec] = std::from_chars(first, last, i);
+    if (ec == std::errc::result_out_of_range) return refuse("'" + text + "' is out of range");
+    if (ec != std::errc() || end != last) return refuse("'" + text + "' is not an integer");
+    v = static_cast<double>(i);
+  } else {
+    const auto [end, ec] = std::from_chars(first, last, v);
+    if (ec == std::errc::result_out_of_range) return refuse("'" + text + "' is out of range");
+    if (ec != std::errc() || end != last) return refuse("'" + text + "' is not a number");
+    if (!std::isfinite(v)) return refuse("'" + text + "' is not a finite number");
+  }
+  if (!in_range(spec, v)) return refuse(text + " is out of range");
+  return v;
+}
 
 int run_verb(const std::string& verb, const std::function<int()>& body) {
   try {

@@ -15,17 +15,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   helix::cli::VerbResult result;
-  // Verbs register here, one line each.
-  helix::cli::add_demo_verb(app, result);
-  helix::cli::add_scenes_verb(app, result);
-  helix::cli::add_simulate_verb(app, result);
-  helix::cli::add_acquire_verb(app, result);
-  helix::cli::add_plan_verb(app, result);
-  helix::cli::add_measure_verb(app, result);
-  helix::cli::add_process_verb(app, result);
-  helix::cli::add_inspect_verb(app, result);
-  helix::cli::add_convert_verb(app, result);
-  helix::cli::add_serve_verb(app, result);
+  helix::cli::add_verbs(app, result);
 
   try {
     app.parse(argc, argv);

@@ -88,10 +88,6 @@ nlohmann::json run_simulation(SimulateRequest o) {
   AcquisitionParams& p = o.params;
   if (!o.sampling_time_given) {
     // 2.4.10: the sampling time follows from the vertical range and the mirror speed.
-    if (!(p.mirror_speed_deg_min > 0))
-      throw Error::usage("--mirror-speed",
-                         "mirror speed must be positive to derive the sampling time from the "
-                         "vertical range (or give --sampling-time)");
     p.sampling_time_s =
         sampling_time_for_vertical_range_s(p.vertical_range_deg, p.mirror_speed_deg_min, rig);
   }

@@ -59,6 +59,9 @@ int run(const MeasureArgs& a) {
   if (a.wait_warm && a.what != "temperature")
     throw Error::usage("--wait-warm",
                        "applies to 'measure temperature' only, not '" + a.what + "'");
+  // Every verb's flags are checked whatever it measures (temperature uses only some of them).
+  AcquisitionParams::params().validate(a.options.params);
+  sim::SimOptions::params().validate(a.device.sim);
   auto dev = acquire::make_device(a.device);
   std::string text;
   nlohmann::json j;
@@ -111,14 +114,14 @@ void add_measure_verb(CLI::App& app, VerbResult& result) {
                   "rig profile: ar4000-helical or a JSON file (default: the device's own)");
   cmd->add_flag("--as-fast-as-possible", a->device.as_fast_as_possible,
                 "sim/replay: no pacing (the measurement runs in device time, not wall time)");
-  cmd->add_option("--window", a->options.window_s,
-                  "seconds of samples to measure over (default 2, range (0, 3600])")
-      ->type_name("s");
+  add_number_flag(*cmd, a->options.window_s,
+                  {"window_s", "window", "s", "", ParamKind::real, 0, 3600, {}, true},
+                  "seconds of samples to measure over");
   cmd->add_flag("--wait-warm", a->wait_warm,
                 "temperature: sample until the sensor reaches its set point, with progress");
-  cmd->add_option("--timeout", a->timeout_s,
-                  "--wait-warm: device seconds to wait at most (default 1800)")
-      ->type_name("s");
+  add_number_flag(*cmd, a->timeout_s,
+                  {"timeout_s", "timeout", "s", "", ParamKind::real, 0, 1e7, {}, true},
+                  "--wait-warm: device seconds to wait at most");
   cmd->add_flag("--json", a->json, "print the result as JSON");
   add_param_flags(*cmd, a->options.params, AcquisitionParams::params(),
                   "Acquisition (a virtual rig's motors follow the speeds)");

@@ -41,9 +41,10 @@ void add_plan_verb(CLI::App& app, VerbResult& result) {
       ->description("library buffer to check (default: the one helixscan needs)");
   cmd->get_option("--sampling-time")
       ->description("sampling time (default: vertical range / (2 x mirror speed), 2.4.10)");
-  cmd->add_option("--range", a->request.resolution_range_m,
-                  "range at which to state the resolution (default: --max-range)")
-      ->type_name("m");
+  // (0, 1000] here; the rig's own maximum range is checked by the planner.
+  add_number_flag(*cmd, a->request.resolution_range_m,
+                  {"range_m", "range", "m", "", ParamKind::real, 0, 1000, {}, true},
+                  "range at which to state the resolution (not given: --max-range)");
   cmd->add_option("--rig", a->rig, "rig profile: ar4000-helical (built in) or a JSON file");
   cmd->add_flag("--json", a->json, "print the plan as JSON");
   cmd->callback([&result, a, cmd] {

@@ -28,7 +28,8 @@ void add_serve_verb(CLI::App& app, VerbResult& result) {
   auto o = std::make_shared<web::ServerOptions>();
   CLI::App* sub = app.add_subcommand(
       "serve", "Start the web application (device, measurements, sampling, processing, 3D view)");
-  sub->add_option("--port", o->port, "TCP port (0 = any free port)")->capture_default_str();
+  add_number_flag(*sub, o->port, {"port", "port", "", "", ParamKind::integer, 0, 65535, {}},
+                  "TCP port (0 = any free port)");
   sub->add_option("--bind", o->bind, "address to listen on; anything but loopback needs --token")
       ->capture_default_str();
   sub->add_option("--token", o->token,

@@ -10,6 +10,9 @@ struct VerbResult {
   int exit_code = 0;
 };
 
+/// Every verb below, in that order (cli/verbs.cpp): main's app, and the tests that walk its flags.
+void add_verbs(CLI::App& app, VerbResult& result);
+
 // One line per verb, in the order `helixscan --help` lists them.
 void add_demo_verb(CLI::App& app, VerbResult& result);
 void add_scenes_verb(CLI::App& app, VerbResult& result);

@@ -1,6 +1,7 @@
 helix_library(core
   SOURCES
     error.cpp
+    json_read.cpp
     params.cpp
     rig_profile.cpp
     acquisition_params.cpp

@@ -49,6 +49,16 @@ double actual_sample_rate_hz(double requested_rate_hz) {
 
 double sampling_time_for_vertical_range_s(double vertical_range_deg, double mirror_speed_deg_min,
                                           const RigProfile& rig) {
+  // Derived, the sampling time is only as good as these two: a zero one is blamed here, by its
+  // own flag, not later as "sampling time must be positive".
+  if (!(mirror_speed_deg_min > 0))
+    throw Error::usage("--mirror-speed",
+                       "mirror speed must be positive to derive the sampling time from the "
+                       "vertical range (or give --sampling-time)");
+  if (!(vertical_range_deg > 0))
+    throw Error::usage("--vertical-range",
+                       "vertical range must be positive to derive the sampling time from it (or "
+                       "give --sampling-time)");
   // The mirror turns vertical/factor degrees at mirror_speed °/min.
   const double mirror_turn_deg = vertical_range_deg / rig.elevation_per_mirror_deg;
   return mirror_turn_deg / (mirror_speed_deg_min / 60.0);
@@ -89,6 +99,11 @@ AcquisitionParams acquisition_params_from_json(const nlohmann::json& j, const st
                                                ErrorKind kind) {
   AcquisitionParams p;
   AcquisitionParams::params().apply_json(p, j, source, kind);
+  // The one cross-key rule a stored header can break on its own (the rest depend on the rig).
+  if (!(p.min_range_m < p.max_range_m))
+    throw Error(kind, source,
+                "min_range_m " + format_number(p.min_range_m) + " must be below max_range_m " +
+                    format_number(p.max_range_m));
   return p;
 }
 

@@ -30,6 +30,7 @@ std::int64_t sample_interval_us(double requested_rate_hz);
 /// 1e6 / interval: 101 requested → 9900 µs → 101.0101 samples/s (the thesis' example).
 double actual_sample_rate_hz(double requested_rate_hz);
 /// Sampling time = vertical range / (2 × mirror speed), with the mirror factor of the rig (2.4.10).
+/// Throws Error::usage naming --mirror-speed or --vertical-range when either is not positive.
 double sampling_time_for_vertical_range_s(double vertical_range_deg, double mirror_speed_deg_min,
                                           const RigProfile& rig);
 

@@ -4,6 +4,9 @@
 /// elevations must be taken across that wrap: these helpers unwrap E2 along a sample stream and
 /// map it back.
 
+#include <cmath>
+#include <limits>
+
 namespace helix {
 
 /// Unwraps E2 along a stream: adds whole turns so that consecutive values differ by less than
@@ -41,11 +44,14 @@ class E2Unwrapper {
   bool started_ = false;
 };
 
-/// An unwrapped E2 back into the encoder's [0, 360). Values stay within a few turns of the
-/// stream's first, so subtracting whole turns is cheaper than fmod and exact for [0, 720).
+/// An unwrapped E2 back into the encoder's [0, 360); NaN for a non-finite one. Values within a
+/// turn of [0, 360) take one exact subtraction or addition (cheaper than fmod); others fmod, so
+/// no value (1e20, inf) decides how long this runs.
 inline double reduce_e2_deg(double e2_deg) {
-  while (e2_deg >= 360.0) e2_deg -= 360.0;
-  while (e2_deg < 0.0) e2_deg += 360.0;
+  if (!std::isfinite(e2_deg)) return std::numeric_limits<double>::quiet_NaN();
+  if (e2_deg >= 720.0 || e2_deg < -360.0) e2_deg = std::fmod(e2_deg, 360.0);  // in (−360, 360)
+  if (e2_deg >= 360.0) e2_deg -= 360.0;
+  if (e2_deg < 0.0) e2_deg += 360.0;
   return e2_deg < 360.0 ? e2_deg : 0.0;  // −1e-17 + 360 rounds to 360
 }
 

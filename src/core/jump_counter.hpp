@@ -38,7 +38,8 @@ class JumpCounter {
 
   /// The next samples in stream order. A sample whose position is not known — the library flags
   /// kEncoderUnknown before the index pulse — or whose RawE1 is outside 1..N is not checked (the
-  /// preprocessing leaves it unplaced), but it still takes its stream index.
+  /// preprocessing leaves it unplaced), nor is a damaged one (core/sample.hpp), but each still
+  /// takes its stream index.
   void add(std::span<const Sample> samples) {
     // The state lives in locals over the block, where the compiler can keep it in registers
     // (this pass is a tenth of the preprocessing).
@@ -48,7 +49,8 @@ class JumpCounter {
     std::uint32_t last = last_, largest = report_.max_jump_counts;
     for (const Sample& s : samples) {
       const std::uint32_t count = s.raw_e1;
-      if (count >= 1 && count <= n && (s.status & sample_status::kEncoderUnknown) == 0) {
+      if (count >= 1 && count <= n && (s.status & sample_status::kEncoderUnknown) == 0 &&
+          !is_damaged(s)) {
         if (checked++ == 0) {
           tours = 1;
         } else {

@@ -29,7 +29,7 @@ std::string describe_range(const ParamSpec& spec) {
   if (spec.kind == ParamKind::text) return "text";
   std::string lo = std::isfinite(spec.min) ? format_number(spec.min) : "-inf";
   std::string hi = std::isfinite(spec.max) ? format_number(spec.max) : "inf";
-  std::string s = "[" + lo + ", " + hi + "]";
+  std::string s = (spec.min_exclusive ? "(" : "[") + lo + ", " + hi + "]";
   if (spec.kind == ParamKind::integer) s = "an integer in " + s;
   if (!spec.unit.empty()) s += " " + spec.unit;
   return s;
@@ -66,8 +66,10 @@ void read_integer(const nlohmann::json& v, Int& out, const std::string& key,
     }
     out = static_cast<Int>(wide);
   } else if (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()) {
+    // 1e12 is a whole number but no int: refuse it before the cast (which is undefined).
     const double d = v.get<double>();
-    if (!(std::fabs(d) < 9.0e15)) wrong(v, key, source, kind, "an integer in range");
+    const double limit = std::is_same_v<Int, int> ? 2147483647.0 : 9.0e15;
+    if (!(std::fabs(d) <= limit)) wrong(v, key, source, kind, "an integer in range");
     out = static_cast<Int>(d);
   } else {
     wrong(v, key, source, kind, "an integer");

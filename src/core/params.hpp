@@ -33,12 +33,18 @@ struct ParamSpec {
   double min = -std::numeric_limits<double>::infinity();  ///< inclusive
   double max = std::numeric_limits<double>::infinity();   ///< inclusive
   std::vector<std::string> choices;                        ///< for ParamKind::choice
+  bool min_exclusive = false;  ///< the range is (min, max]: min itself is refused
 };
 
 std::string_view to_string(ParamKind kind);
 
-/// Range text for messages and help: "[32, 50000] Hz".
+/// Range text for messages and help: "[32, 50000] Hz", "(0, 15] m".
 std::string describe_range(const ParamSpec& spec);
+
+/// True when `v` is a number inside the spec's range (never for NaN).
+inline bool in_range(const ParamSpec& spec, double v) {
+  return (spec.min_exclusive ? v > spec.min : v >= spec.min) && v <= spec.max;
+}
 
 /// The JSON side of apply_json, compiled once in core/params.cpp for every table.
 namespace params_json {
@@ -165,10 +171,9 @@ class ParamTable {
           using V = std::remove_cvref_t<decltype(o.*m)>;
           const V& v = o.*m;
           if constexpr (std::is_same_v<V, double>) {
-            if (!(v >= s.min && v <= s.max)) fail(number_text(v));
+            if (!in_range(s, v)) fail(number_text(v));
           } else if constexpr (std::is_same_v<V, int> || std::is_same_v<V, std::int64_t>) {
-            const auto d = static_cast<double>(v);
-            if (!(d >= s.min && d <= s.max)) fail(std::to_string(v));
+            if (!in_range(s, static_cast<double>(v))) fail(std::to_string(v));
           } else if constexpr (std::is_same_v<V, std::string>) {
             if (s.kind == ParamKind::choice) {
               bool ok = false;

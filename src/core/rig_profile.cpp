@@ -1,3 +1,4 @@
+#include "core/json_read.hpp"
 #include "core/rig_profile.hpp"
 
 #include <algorithm>
@@ -139,14 +140,7 @@ RigProfile load_rig_profile(const std::string& path) {
   if (!in) throw Error::input(path, "cannot open rig profile");
   std::stringstream text;
   text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error::input(path + ":byte " + std::to_string(e.byte),
-                       std::string("rig profile is not valid JSON: ") + e.what());
-  }
-  return rig_profile_from_json(j, path);
+  return rig_profile_from_json(parse_json(text.str(), path, "rig profile is "), path);
 }
 
 RigProfile resolve_rig_profile(const std::string& name_or_path) {

@@ -31,4 +31,17 @@ struct Sample {
   friend bool operator==(const Sample&, const Sample&) = default;
 };
 
+/// Largest range any sample may carry (m): far beyond every laser rangefinder, small enough that
+/// extents and cell sizes derived from points stay finite.
+inline constexpr double kMaxSampleRangeM = 1e4;
+
+/// A sample no encoder or sensor can have produced: a non-finite, negative or absurd range, or a
+/// non-finite E2 or one more than a turn outside [0, 360). Read from a file, it is damage:
+/// preprocessing and the jump check skip it and count it (docs/errors.md), so no value read from
+/// a file decides how long a loop runs.
+inline bool is_damaged(const Sample& s) {
+  return !(s.range_m >= 0.0 && s.range_m <= kMaxSampleRangeM) ||
+         !(s.e2_deg >= -360.0 && s.e2_deg < 720.0);
+}
+
 }  // namespace helix

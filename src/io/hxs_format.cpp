@@ -135,10 +135,12 @@ nlohmann::json header_to_json(const RecordingHeader& h) {
 RecordingHeader header_from_json(const nlohmann::json& j, const std::string& where) {
   auto fail = [&](const std::string& what) -> RecordingHeader { throw Error::input(where, what); };
   if (!j.is_object()) return fail("header JSON must be an object");
-  if (j.value("format", std::string()) != kFormatName)
-    return fail(std::string("header key 'format' must be \"") + kFormatName + "\"");
   RecordingHeader h;
   try {
+    // Inside the try: a key of the wrong JSON type is the file's error (exit 3), not ours.
+    const auto format = j.find("format");
+    if (format == j.end() || !format->is_string() || format->get<std::string>() != kFormatName)
+      return fail(std::string("header key 'format' must be \"") + kFormatName + "\"");
     // Unknown top-level keys are tolerated: a later minor addition stays readable
     // (docs/formats.md).
     h.software = j.value("software", std::string());
@@ -151,7 +153,7 @@ RecordingHeader header_from_json(const nlohmann::json& j, const std::string& whe
     h.acquisition = acquisition_params_from_json(
         j.at("acquisition"), where + ", header 'acquisition'", ErrorKind::input);
   } catch (const nlohmann::json::exception& e) {
-    return fail(std::string("header JSON: ") + e.what());
+    return fail(std::string("header JSON has a key of the wrong type or missing: ") + e.what());
   }
   return h;
 }

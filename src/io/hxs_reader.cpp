@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/huge_pages.hpp"
+#include "core/json_read.hpp"
 #include "io/byte_order.hpp"
 #include "io/file_util.hpp"
 
@@ -81,13 +82,9 @@ std::size_t read_file_header(const unsigned char* p, std::size_t size, const std
     throw Error::input(at_byte(name, crc_at), "recording header damaged: CRC-32 " + hex32(stored) +
                                                   " stored, " + hex32(computed) + " computed");
   const auto* json_begin = reinterpret_cast<const char*>(p + hxs::kJsonOffset);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_begin, json_begin + json_bytes);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error::input(at_byte(name, hxs::kJsonOffset + (e.byte > 0 ? e.byte - 1 : 0)),
-                       std::string("recording header is not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = parse_json(std::string_view(json_begin, json_bytes), name,
+                                      "recording header is ", ErrorKind::input, hxs::kJsonOffset,
+                                      at_byte);
   header = hxs::header_from_json(j, at_byte(name, hxs::kJsonOffset));
   header.format_version = version;
   return crc_at + hxs::kHeaderCrcBytes;

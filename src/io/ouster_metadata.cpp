@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/json_read.hpp"
 #include "io/file_util.hpp"
 #include "io/ouster_reader.hpp"
 
@@ -59,8 +60,8 @@ std::size_t OusterMetadata::packet_bytes() const {
 }
 
 OusterMetadata parse_ouster_metadata(std::string_view text, const std::string& name) {
-  const json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object())
+  const json j = parse_json(text, name, "Ouster sensor metadata is ");
+  if (!j.is_object())
     throw Error::input(name, "not a JSON object (expected Ouster sensor metadata)");
   OusterMetadata m;
   const json& format = member(j, "data_format", name, "");

@@ -4,8 +4,10 @@
 #include <array>
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "core/json_read.hpp"
 #include "core/params_json.hpp"
 
 namespace helix::process {
@@ -178,13 +180,8 @@ PipelineOptions parse_pipeline(const nlohmann::json& list, const std::string& so
 PipelineOptions read_pipeline_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error::usage(path, "cannot open the pipeline file");
-  nlohmann::json list;
-  try {
-    list = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error::usage(path, std::string("not valid JSON: ") + e.what());
-  }
-  return parse_pipeline(list, path);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return parse_pipeline(parse_json(text, path, "", ErrorKind::usage), path);
 }
 
 nlohmann::json pipeline_to_json(const PipelineOptions& options) {

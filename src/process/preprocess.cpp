@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "core/beam_geometry.hpp"
 #include "core/e2_unwrap.hpp"
+#include "core/error.hpp"
 #include "process/fixed_blocks.hpp"
 #include "process/sample_stream.hpp"
 #include "process/slow_angle_trig.hpp"
@@ -32,6 +34,40 @@ using detail::has_range;
 using detail::kNoSample;
 using detail::placeable;
 
+/// The grid has tours × N cells: a stream may ask for at most this many cells per sample, plus
+/// kSpareTours whole tours. A real scan has thousands of samples a tour (the planner's rate never
+/// skips a count, 2.4.4); a tour of fewer than N / 16 samples would need the head to skip 15 of
+/// every 16 counts. The bound keeps memory a small multiple of the input (docs/errors.md).
+constexpr std::uint64_t kMaxCellsPerSample = 16;
+constexpr std::uint64_t kSpareTours = 64;
+
+/// Refuses a stream whose RawE1 wraps far more often than a head turning forward can: a head
+/// turning backwards, or RawE1 that is not an encoder's. Names the first sample where RawE1
+/// drops by less than half a turn (a forward wrap drops from near N to near 1).
+void check_tours_fit(std::span<const Sample> samples, std::uint32_t counts, std::uint64_t tours) {
+  const std::uint64_t limit = kSpareTours + kMaxCellsPerSample * samples.size() / counts;
+  if (tours <= limit) return;
+  std::size_t at = 0, from = 0, previous = kNoSample;
+  for (std::size_t i = 0; i < samples.size() && at == 0; ++i) {
+    if (!placeable(samples[i], counts)) continue;
+    if (previous != kNoSample && samples[i].raw_e1 < samples[previous].raw_e1 &&
+        samples[previous].raw_e1 - samples[i].raw_e1 < counts / 2) {
+      at = i;
+      from = previous;
+    }
+    previous = i;
+  }
+  const std::string what = "RawE1 wraps " + std::to_string(tours - 1) + " times in " +
+                           std::to_string(samples.size()) + " samples (at most " +
+                           std::to_string(limit) + " tours fit them)";
+  if (at == 0)
+    throw Error::input("preprocess", what + ": not the counts of a head turning forward");
+  throw Error::input("preprocess", what + "; RawE1 first turns backwards at sample " +
+                                       std::to_string(at) + " (" +
+                                       std::to_string(samples[from].raw_e1) + " -> " +
+                                       std::to_string(samples[at].raw_e1) + ")");
+}
+
 /// The three passes. Without `owned`, every channel is made; with it (the lean form), the samples
 /// it holds are freed after pass 2 and only the points' channels are made.
 PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& rig,
@@ -48,6 +84,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
   const detail::StreamScan scan = detail::scan_stream(
       samples, stream, counts, static_cast<std::size_t>(options.max_reported_jumps));
   result.jumps = scan.jumps;
+  check_tours_fit(samples, counts, result.jumps.tours);
 
   Grid grid(result.jumps.tours, counts, /*helix=*/true);
   grid.set_col_step_rad(2.0 * std::numbers::pi / counts);  // Eq. 3.26
@@ -70,7 +107,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
   // starts from its seed's RawE1, tour and unwrap — the state one pass would carry there — so the
   // blocks sum their own cells in parallel, each cell's samples in stream order.
   struct Counted {
-    std::uint64_t unplaced = 0, no_range = 0;
+    std::uint64_t unplaced = 0, no_range = 0, damaged = 0;
     double turns_deg = 0.0;  // the unwrap's at the block's end
   };
   auto sum_into_cells = [&](std::size_t begin, std::size_t end, std::size_t tour,
@@ -80,6 +117,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
       const Sample& s = samples[i];
       if (!placeable(s, counts)) {
         ++c.unplaced;
+        c.damaged += is_damaged(s) ? 1 : 0;
         continue;
       }
       if (started && s.raw_e1 < previous) ++tour;  // a new tour starts where RawE1 wraps
@@ -131,6 +169,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
   for (const Counted& c : counted_in) {
     result.unplaced_samples += c.unplaced;
     result.no_range_samples += c.no_range;
+    result.damaged_samples += c.damaged;
   }
   if (owned) {
     // Summed into cells: the samples (40 bytes each) go before the coordinates are allocated.

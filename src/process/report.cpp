@@ -42,7 +42,8 @@ nlohmann::ordered_json make_report(const ReportInput& input, const RigProfile& r
                           {"tours", pre.grid.rows()},
                           {"points", pre.points},
                           {"no_range_samples", pre.no_range_samples},
-                          {"unplaced_samples", pre.unplaced_samples}};
+                          {"unplaced_samples", pre.unplaced_samples},
+                          {"damaged_samples", pre.damaged_samples}};
   add_timing(report, timing_ms);
   return report;
 }

@@ -17,10 +17,11 @@ namespace helix::process::detail {
 inline constexpr std::size_t kNoSample = static_cast<std::size_t>(-1);
 
 /// Whether preprocessing places the sample in a cell (its encoder position is known, RawE1 in
-/// 1..N); others are counted as unplaced.
+/// 1..N, not damaged); others are counted as unplaced (the damaged ones also apart). The same
+/// rule as JumpCounter's.
 inline bool placeable(const Sample& s, std::uint32_t counts_per_rev) {
   return s.raw_e1 >= 1 && s.raw_e1 <= counts_per_rev &&
-         (s.status & sample_status::kEncoderUnknown) == 0;
+         (s.status & sample_status::kEncoderUnknown) == 0 && !is_damaged(s);
 }
 
 /// Whether a placed sample's range goes into its cell's point (not 0, not filtered, not weak).

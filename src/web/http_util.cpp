@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/json_read.hpp"
 #include "web/http_error.hpp"
 
 namespace helix::web {
@@ -39,8 +40,7 @@ httplib::Server::Handler json_handler(JsonHandler h) {
 
 nlohmann::json body_object(const httplib::Request& req) {
   if (req.body.empty()) return nlohmann::json::object();
-  nlohmann::json j = nlohmann::json::parse(req.body, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) throw HttpError::bad_request("body", "the request body is not valid JSON");
+  const nlohmann::json j = parse_json(req.body, "body", "the request body is ", ErrorKind::usage);
   if (!j.is_object())
     throw HttpError::bad_request("body", "the request body must be a JSON object");
   return j;

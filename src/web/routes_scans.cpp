@@ -1,9 +1,11 @@
 /// GET /api/scans, /api/scans/{id}, its report and its files (docs/api.md "Scans").
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/json_read.hpp"
 #include "io/file_util.hpp"
 #include "web/api_context.hpp"
 #include "web/http_error.hpp"
@@ -18,8 +20,12 @@ nlohmann::json read_json_or_null(const std::filesystem::path& p) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(p, ec)) return nullptr;
   std::ifstream in(p, std::ios::binary);
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return j.is_discarded() ? nlohmann::json(nullptr) : j;
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  try {
+    return parse_json(text, p.string());
+  } catch (const Error&) {
+    return nullptr;
+  }
 }
 
 const char* kId = "([A-Za-z0-9][A-Za-z0-9._-]{0,79})";

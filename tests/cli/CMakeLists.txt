@@ -12,3 +12,5 @@ helix_test(test_end_to_end SOURCES test_end_to_end.cpp
   LIBS helix_io helix_scene helix_process nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(test_end_to_end PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_end_to_end helixscan)
+# Walks the CLI11 app main builds (cli/verbs.cpp) in-process.
+helix_test(test_flags SOURCES test_flags.cpp LIBS helix_cli)

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/json_read.hpp"
 #include "device/sim/scene/json_reader.hpp"
 #include "device/sim/scene/mesh_file.hpp"
 #include "device/sim/scene/pose.hpp"
@@ -225,16 +226,7 @@ Scene parse_scene(const nlohmann::json& doc, const std::string& source,
 
 Scene parse_scene_text(std::string_view text, const std::string& source,
                        const std::string& base_dir) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error::input(source + ": byte " + std::to_string(e.byte),
-                       std::string("not valid JSON: ") + e.what());
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number out of range
-    throw Error::input(source, std::string("not valid JSON: ") + e.what());
-  }
-  return parse_scene(doc, source, base_dir);
+  return parse_scene(parse_json(text, source), source, base_dir);
 }
 
 Scene load_scene_file(const std::string& path) {

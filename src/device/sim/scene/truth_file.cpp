@@ -11,6 +11,7 @@
 #include <ostream>
 
 #include "core/error.hpp"
+#include "core/json_read.hpp"
 #include "device/sim/scene/json_reader.hpp"
 #include "device/sim/scene/truth.hpp"
 #include "io/file_util.hpp"
@@ -139,15 +140,8 @@ TruthFile parse_truth(std::span<const char> bytes, const std::string& source) {
   const char* nl = static_cast<const char*>(std::memchr(bytes.data(), '\n', bytes.size()));
   if (!nl) throw Error::input(source + ": byte 0", "no header line (not a helixscan truth file)");
   const auto header_len = static_cast<std::uint64_t>(nl - bytes.data()) + 1;
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(bytes.data(), nl);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error::input(source + ": byte " + std::to_string(e.byte),
-                       std::string("header is not JSON: ") + e.what());
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number out of range
-    throw Error::input(source + ": byte 0", std::string("header is not JSON: ") + e.what());
-  }
+  const nlohmann::json doc =
+      parse_json(std::string_view(bytes.data(), header_len - 1), source, "header is ");
   const JsonReader r(doc, source);
   r.expect_object(
       {"schema", "scene", "surfaces", "samples", "byte_order", "columns", "data_bytes", "crc32"});
