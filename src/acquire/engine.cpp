@@ -338,6 +338,8 @@ nlohmann::json Acquisition::wait() {
                       {"written", s.written},
                       {"dropped", s.dropped},
                       {"device_lost", s.device_lost},
+                      // Of device_lost, what a replayed file had lost to damage (docs/errors.md).
+                      {"source_damaged", device_.status().source_damaged_samples},
                       {"engine_dropped", s.engine_dropped},
                       {"unwritten", s.unwritten},
                       {"accounted", s.received == s.written + s.dropped + s.unwritten},

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -48,7 +49,9 @@ class Output {
       recording_.open(path, header);
     } else {
       text_.open(path, std::ios::binary | std::ios::trunc);
-      if (!text_) throw Error::device(path, "cannot create the output file");
+      if (!text_)
+        throw Error::device(path, std::string("cannot create the output file: ") +
+                                      std::strerror(errno));
     }
   }
   void append(const SampleBlock& b) {
@@ -57,7 +60,9 @@ class Output {
     } else {
       io::write_thesis_text(text_, b.samples, /*with_temperature=*/true, /*header=*/written_ == 0,
                             path_);
-      if (!text_) throw Error::device(path_, "writing the thesis text failed");
+      if (!text_)
+        throw Error::device(path_, std::string("writing the thesis text failed: ") +
+                                       std::strerror(errno));
     }
     written_ += b.samples.size();
   }

@@ -140,13 +140,17 @@ int run_acquire(AcquireRequest& r) {
     fmt::print("{}\n", describe(summary));
   }
   std::fflush(stdout);
-  if (const auto dropped = summary.at("dropped").get<std::uint64_t>(); dropped > 0)
+  if (const auto dropped = summary.at("dropped").get<std::uint64_t>(); dropped > 0) {
+    // A replayed file's damage is no device's loss: named apart.
+    const auto damaged = summary.at("source_damaged").get<std::uint64_t>();
+    const auto device_lost = summary.at("device_lost").get<std::uint64_t>() - damaged;
     fmt::print(stderr,
                "helixscan acquire: warning: {} samples were lost ({} in the device's buffer, {} "
-               "in the engine's); {} gap records in the recording mark where\n",
-               dropped, summary.at("device_lost").get<std::uint64_t>(),
-               summary.at("engine_dropped").get<std::uint64_t>(),
+               "to damage in the replayed file, {} in the engine's); {} gap records in the "
+               "recording mark where\n",
+               dropped, device_lost, damaged, summary.at("engine_dropped").get<std::uint64_t>(),
                summary.at("gaps").get<std::uint64_t>());
+  }
   if (!summary.at("ok").get<bool>())
     throw Error::device(summary.at("output").get<std::string>(),
                         summary.at("error").is_string() ? summary.at("error").get<std::string>()

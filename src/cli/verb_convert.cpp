@@ -158,8 +158,7 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
       "real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV) to the point "
       "formats");
   sub->add_option("input", args->input, "file to convert (recognised by content)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();  // a missing one is the reader's exit 3 (docs/errors.md), not usage
   sub->add_option("-o,--output", args->output, "output file; its extension picks the format")
       ->required();
   sub->add_option("--rig", args->rig, "rig profile: ar4000-helical or a JSON file");

@@ -21,8 +21,7 @@ void add_process_verb(CLI::App& app, VerbResult& result) {
   sub->add_option("input", args->input,
                   "a .hxs recording, the thesis' text, or a real-sensor organized scan (3DTK .3d, "
                   "PCD, Ouster pcap + .json, SICK scan CSV)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();  // a missing one is the reader's exit 3 (docs/errors.md), not usage
   sub->add_option("-o,--output", args->output_dir, "output folder (created if missing)")
       ->required();
   sub->add_flag("--json", *json, "print the report as JSON on stdout");

@@ -28,6 +28,8 @@ struct DeviceStatus {
   double temperature_c = 0.0;
   std::uint64_t delivered_samples = 0;  ///< handed to the application so far
   std::uint64_t lost_samples = 0;       ///< lost inside the device or library (overflow)
+  /// Of lost_samples, those a replayed file had lost to damage or a cut (no device lost them).
+  std::uint64_t source_damaged_samples = 0;
   std::uint64_t buffered_samples = 0;   ///< waiting in the library buffer
 };
 

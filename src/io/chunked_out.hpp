@@ -2,6 +2,8 @@
 /// A string buffer that the writers fill and hand to an ostream in 1 MiB blocks (no per-value
 /// stream calls). Internal to helix_io.
 
+#include <cerrno>
+#include <cstring>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -31,7 +33,7 @@ class ChunkedOut {
   /// Writes what is left; throws Error::device naming the output when the stream failed.
   void finish() {
     write_block();
-    if (!out_) throw Error::device(name_, "write failed");
+    if (!out_) throw Error::device(name_, std::string("write failed: ") + std::strerror(errno));
   }
 
  private:

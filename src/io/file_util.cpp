@@ -11,7 +11,18 @@
 
 namespace helix::io {
 
+void require_readable_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec) throw Error::input(path, "cannot open: " + ec.message());
+  if (std::filesystem::is_directory(status))
+    throw Error::input(path, "cannot read: " + std::generic_category().message(EISDIR));
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw Error::input(path, std::string("cannot open: ") + std::strerror(errno));
+}
+
 std::vector<char> read_file_bytes(const std::string& path) {
+  require_readable_file(path);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw Error::input(path, std::string("cannot open: ") + std::strerror(errno));
   const std::streamoff size = in.tellg();
@@ -23,7 +34,8 @@ std::vector<char> read_file_bytes(const std::string& path) {
   advise_huge_pages(bytes.data(), bytes.capacity());
   bytes.resize(static_cast<std::size_t>(size));
   in.seekg(0);
-  if (size > 0 && !in.read(bytes.data(), size)) throw Error::input(path, "read failed");
+  if (size > 0 && !in.read(bytes.data(), size))
+    throw Error::input(path, std::string("read failed: ") + std::strerror(errno));
   return bytes;
 }
 
@@ -47,7 +59,7 @@ void write_file_atomically(const std::string& path,
       out.close();
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
-      throw Error::device(path, "write failed (disk full?)");
+      throw Error::device(path, std::string("write failed: ") + std::strerror(errno));
     }
   }
   std::error_code ec;

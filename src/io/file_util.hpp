@@ -9,6 +9,10 @@
 
 namespace helix::io {
 
+/// Throws Error::input naming `path` and the OS error when it is not a file that can be read: it
+/// does not exist, is a directory, or cannot be opened (exit 3 for every verb, docs/errors.md).
+void require_readable_file(const std::string& path);
+
 /// Reads the whole file. Throws Error::input naming the file when it cannot be opened or read.
 std::vector<char> read_file_bytes(const std::string& path);
 

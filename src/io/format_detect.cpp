@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/file_util.hpp"
 #include "io/hxs_format.hpp"
 #include "io/organized_scan.hpp"
 
@@ -107,11 +108,12 @@ FileFormat detect_format_bytes(std::span<const std::byte> head) {
 }
 
 FileFormat detect_format(const std::string& path) {
+  require_readable_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error::input(path, std::string("cannot open: ") + std::strerror(errno));
   std::vector<char> head(kDetectBytes);
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  if (in.bad()) throw Error::input(path, "read failed");
+  if (in.bad()) throw Error::input(path, std::string("read failed: ") + std::strerror(errno));
   head.resize(static_cast<std::size_t>(in.gcount()));
   return detect_format_bytes(std::as_bytes(std::span(head)));
 }

@@ -1,5 +1,7 @@
 #include "io/organized_scan.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -23,8 +25,9 @@ namespace {
 constexpr std::size_t kHeadBytes = 64 * 1024;
 
 std::string read_head(const std::string& path) {
+  require_readable_file(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error::input(path, "cannot open");
+  if (!in) throw Error::input(path, std::string("cannot open: ") + std::strerror(errno));
   std::string head(kHeadBytes, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));

@@ -28,7 +28,9 @@ RawScan load_raw_scan(const std::string& path, const std::optional<RigProfile>& 
       scan.has_temperature = true;  // the recorder stores every HSIF field
       scan.gaps = rec.gaps.size();
       scan.lost_samples = rec.lost_samples();
-      scan.unrecovered_samples = rec.recovery.missing_samples;
+      scan.unrecovered_samples =
+          rec.recovery.missing_samples + rec.recovery.cut_chunk_samples.value_or(0);
+      scan.recovery = std::move(rec.recovery);
       return scan;
     }
     case FileFormat::thesis_text: {

@@ -11,6 +11,7 @@
 #include "core/rig_profile.hpp"
 #include "core/sample.hpp"
 #include "io/format_detect.hpp"
+#include "io/hxs_reader.hpp"
 
 namespace helix::io {
 
@@ -24,6 +25,9 @@ struct RawScan {
   std::uint64_t gaps = 0;                          ///< gap records (recordings)
   std::uint64_t lost_samples = 0;                  ///< samples recorded as lost (recordings)
   std::uint64_t unrecovered_samples = 0;           ///< lost to damage or a cut (recordings)
+  /// What the .hxs reader recovered and lost (recordings only): damaged regions, a cut end,
+  /// whether the file was closed cleanly.
+  std::optional<RecoveryReport> recovery;
 };
 
 /// "hxs" or "thesis-text": the report's input.format.

@@ -16,6 +16,20 @@ nlohmann::ordered_json head(const ReportInput& input) {
                      {"samples", input.samples},
                      {"gaps", input.gaps},
                      {"lost_samples", input.lost_samples}};
+  if (input.recovery) {
+    // lost_samples above are the ones the device lost (gap records); these the file lost.
+    const io::RecoveryReport& r = *input.recovery;
+    std::uint64_t damaged_bytes = 0;
+    for (const auto& d : r.damaged) damaged_bytes += d.bytes;
+    report["input"]["recovery"] = {
+        {"intact", r.intact()},
+        {"clean_close", r.clean_close},
+        {"end_totals_match", r.end_totals_match},
+        {"damaged_regions", r.damaged.size()},
+        {"damaged_bytes", damaged_bytes},
+        {"cut_bytes", r.trailing_bytes},
+        {"samples_lost_to_damage", r.missing_samples + r.cut_chunk_samples.value_or(0)}};
+  }
   return report;
 }
 

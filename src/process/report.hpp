@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <utility>
@@ -11,6 +12,7 @@
 
 #include "core/grid.hpp"
 #include "core/rig_profile.hpp"
+#include "io/hxs_reader.hpp"
 #include "process/preprocess.hpp"
 
 namespace helix::process {
@@ -32,6 +34,8 @@ struct ReportInput {
   std::uint64_t samples = 0;       ///< raw samples; for an organized scan its cells (beams)
   std::uint64_t gaps = 0;          ///< gap records in a recording
   std::uint64_t lost_samples = 0;  ///< samples the recording marks as lost
+  /// A recording's reader recovery: becomes input.recovery (additive to SPEC §4.1's keys).
+  std::optional<io::RecoveryReport> recovery;
 };
 
 /// The report of a raw helix scan up to preprocessing: schema, input, rig, preprocess, timing_ms.

@@ -32,6 +32,7 @@ nlohmann::json device_status_json(const DeviceStatus& s) {
           {"temperature_c", s.temperature_c},
           {"delivered_samples", s.delivered_samples},
           {"lost_samples", s.lost_samples},
+          {"source_damaged_samples", s.source_damaged_samples},
           {"buffered_samples", s.buffered_samples}};
 }
 

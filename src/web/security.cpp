@@ -1,7 +1,6 @@
 #include "web/security.hpp"
 
 #include "web/http_util.hpp"
-#include "web/server.hpp"
 
 namespace helix::web {
 
@@ -24,7 +23,42 @@ std::string cookie_value(const std::string& header, const std::string& name) {
   return {};
 }
 
+/// `s` in lower case (header values compare case-insensitively).
+std::string lower(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
+/// The media type of a Content-Type value: "application/json; charset=utf-8" → "application/json".
+std::string media_type(const std::string& content_type) {
+  std::string t = lower(content_type.substr(0, content_type.find(';')));
+  const auto first = t.find_first_not_of(" \t");
+  const auto last = t.find_last_not_of(" \t");
+  return first == std::string::npos ? "" : t.substr(first, last - first + 1);
+}
+
 }  // namespace
+
+bool is_loopback_address(const std::string& a) {
+  if (a == "localhost" || a == "::1" || a == "[::1]") return true;
+  if (!a.starts_with("127.")) return false;
+  // 127.x.y.z with three numbers of at most three digits.
+  int dots = 0;
+  std::size_t digits = 0;
+  for (std::size_t i = 4; i < a.size(); ++i) {
+    if (a[i] == '.') {
+      if (digits == 0) return false;
+      ++dots;
+      digits = 0;
+    } else if (a[i] >= '0' && a[i] <= '9') {
+      if (++digits > 3) return false;
+    } else {
+      return false;
+    }
+  }
+  return dots == 2 && digits > 0;
+}
 
 std::string host_without_port(const std::string& host) {
   if (host.starts_with("[")) {
@@ -79,6 +113,39 @@ bool admit(const httplib::Request& req, httplib::Response& res, const std::strin
   if (from_query)
     res.set_header("Set-Cookie",
                    std::string(kCookie) + "=" + token + "; Path=/; HttpOnly; SameSite=Strict");
+  return true;
+}
+
+bool admit_state_change(const httplib::Request& req, httplib::Response& res) {
+  if (req.method == "GET" || req.method == "HEAD" || req.method == "OPTIONS") return true;
+  auto refuse = [&](int status, const std::string& kind, const std::string& where,
+                    const std::string& message) {
+    res.set_header("Connection", "close");  // the body, if any, stays unread
+    send_error(res, status, kind, where, message);
+    return false;
+  };
+  const std::string host = lower(req.get_header_value("Host"));
+  if (req.has_header("Origin")) {
+    const std::string origin = lower(req.get_header_value("Origin"));
+    if (origin != "http://" + host && origin != "https://" + host)
+      return refuse(403, "forbidden", "Origin",
+                    "a request from '" + req.get_header_value("Origin") +
+                        "' may not change this server's state (only its own pages may)");
+  }
+  if (req.has_header("Sec-Fetch-Site")) {
+    const std::string site = lower(req.get_header_value("Sec-Fetch-Site"));
+    if (site != "same-origin" && site != "none")
+      return refuse(403, "forbidden", "Sec-Fetch-Site",
+                    "a " + site + " request may not change this server's state");
+  }
+  if (lower(req.get_header_value("Transfer-Encoding")).find("chunked") != std::string::npos)
+    return refuse(411, "usage", "Transfer-Encoding",
+                  "chunked request bodies are not accepted: send Content-Length (at most 1 MiB)");
+  if ((req.method == "POST" || req.method == "PUT" || req.method == "PATCH") &&
+      media_type(req.get_header_value("Content-Type")) != "application/json")
+    return refuse(415, "usage", "Content-Type",
+                  "expected Content-Type application/json, got '" +
+                      req.get_header_value("Content-Type") + "'");
   return true;
 }
 

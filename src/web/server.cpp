@@ -19,26 +19,6 @@
 
 namespace helix::web {
 
-bool is_loopback_address(const std::string& a) {
-  if (a == "localhost" || a == "::1" || a == "[::1]") return true;
-  if (!a.starts_with("127.")) return false;
-  // 127.x.y.z with three numbers of at most three digits.
-  int dots = 0;
-  std::size_t digits = 0;
-  for (std::size_t i = 4; i < a.size(); ++i) {
-    if (a[i] == '.') {
-      if (digits == 0) return false;
-      ++dots;
-      digits = 0;
-    } else if (a[i] >= '0' && a[i] <= '9') {
-      if (++digits > 3) return false;
-    } else {
-      return false;
-    }
-  }
-  return dots == 2 && digits > 0;
-}
-
 void validate(const ServerOptions& o) {
   if (o.port < 0 || o.port > 65535)
     throw Error::usage("--port", "port " + std::to_string(o.port) + " is outside 0..65535");
@@ -89,8 +69,9 @@ Server::Server(ServerOptions options) {
 
   const std::string token = ctx.options.token;
   s.http.set_pre_routing_handler([token](const httplib::Request& req, httplib::Response& res) {
-    return admit(req, res, token) ? httplib::Server::HandlerResponse::Unhandled
-                                  : httplib::Server::HandlerResponse::Handled;
+    return admit(req, res, token) && admit_state_change(req, res)
+               ? httplib::Server::HandlerResponse::Unhandled
+               : httplib::Server::HandlerResponse::Handled;
   });
   // httplib answers some refusals itself (413, 404 for no route) without a body.
   s.http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {

@@ -19,9 +19,6 @@ struct ServerOptions {
   int max_event_streams = 32;
 };
 
-/// True for 127.x.y.z, ::1 and localhost.
-bool is_loopback_address(const std::string& address);
-
 /// Throws Error::usage naming --bind/--token/--port when the options break the security rules
 /// (a non-loopback bind without a token, a token with whitespace, a port outside 0..65535).
 void validate(const ServerOptions& options);

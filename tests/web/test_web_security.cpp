@@ -194,3 +194,92 @@ TEST(WebSecurity, ExitStopsTheServer) {
 
 }  // namespace
 }  // namespace helix::web
+
+// Issue 17: a page on another origin (another local port too) must not drive the server.
+TEST(WebSecurity, StateChangesFromAnotherOriginAre403) {
+  TestServer s;
+  auto c = s.client();
+  const std::string own = "http://127.0.0.1:" + std::to_string(s.port);
+  for (const httplib::Headers& h :
+       {httplib::Headers{{"Origin", "http://127.0.0.1:1"}},
+        httplib::Headers{{"Origin", "null"}},
+        httplib::Headers{{"Origin", "http://evil.example"}},
+        httplib::Headers{{"Sec-Fetch-Site", "cross-site"}},
+        httplib::Headers{{"Sec-Fetch-Site", "same-site"}}}) {
+    auto r = c->Post("/api/exit", h, "{}", "application/json");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 403) << h.begin()->first << ": " << h.begin()->second;
+    EXPECT_EQ(json_of(r)["error"]["kind"], "forbidden");
+    auto d = c->Delete("/api/device", h);
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->status, 403);
+  }
+  // Reading is not a state change; the server's own page passes (and is then judged on content).
+  EXPECT_EQ(c->Get("/api/info", {{"Origin", "http://127.0.0.1:1"}})->status, 200);
+  auto r = c->Post("/api/device", {{"Origin", own}, {"Sec-Fetch-Site", "same-origin"}}, "{}",
+                   "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+  EXPECT_EQ(c->Get("/api/info")->status, 200);  // still serving: no exit went through
+}
+
+TEST(WebSecurity, NonJsonBodiesAre415WhateverTheirSize) {
+  TestServer s;
+  auto c = s.client();
+  for (const std::string type : {"text/plain", "application/x-www-form-urlencoded",
+                                 "multipart/form-data; boundary=x", ""}) {
+    for (const std::size_t size : {std::size_t{2}, std::size_t{20000}}) {
+      auto r = c->Post("/api/exit", std::string(size, 'a'), type);
+      ASSERT_TRUE(r) << type;
+      EXPECT_EQ(r->status, 415) << type << " " << size;
+      EXPECT_EQ(json_of(r)["error"]["where"], "Content-Type");
+    }
+  }
+  EXPECT_EQ(c->Get("/api/info")->status, 200);
+  // application/json with a charset is JSON.
+  auto r = c->Post("/api/device", "{}", "application/json; charset=utf-8");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+}
+
+TEST(WebSecurity, ChunkedBodiesAreRefusedBeforeTheyAreRead) {
+  TestServer s;
+  auto c = s.client();
+  auto r = c->Post(
+      "/api/device",
+      [](std::size_t offset, httplib::DataSink& sink) {
+        if (offset == 0) {
+          sink.write("{\"spec\":", 8);
+          sink.write(" 1}", 3);
+        }
+        sink.done();
+        return true;
+      },
+      "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 411);
+  EXPECT_EQ(json_of(r)["error"]["where"], "Transfer-Encoding");
+  // 64 MiB offered in chunks: refused at the headers, whatever follows (the client may see the
+  // connection close mid-send), and the server goes on serving.
+  const std::string block(1 << 20, ' ');
+  auto big = c->Post(
+      "/api/plan",
+      [&](std::size_t offset, httplib::DataSink& sink) {
+        if (offset < (std::size_t{64} << 20)) sink.write(block.data(), block.size());
+        else sink.done();
+        return true;
+      },
+      "application/json");
+  if (big) EXPECT_EQ(big->status, 411);
+  EXPECT_EQ(s.client()->Get("/api/info")->status, 200);
+}
+
+TEST(WebSecurity, DeeplyNestedJsonBodyIs400NamingTheDepth) {
+  TestServer s;
+  auto c = s.client();
+  auto r = c->Post("/api/plan", std::string(100000, '['), "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+  const std::string message = json_of(r)["error"]["message"];
+  EXPECT_NE(message.find("nested deeper than 64"), std::string::npos) << message;
+}

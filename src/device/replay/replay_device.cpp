@@ -79,6 +79,7 @@ void ReplayDevice::push_chunk(std::uint64_t room) {
   std::size_t cursor = cursor_.load();
   if (next_loss_ < losses.size() && losses[next_loss_].ordinal == cursor && cursor < end_) {
     buffer_.lose(losses[next_loss_].lost);
+    damaged_ += losses[next_loss_].damaged;
     ++next_loss_;
   }
   std::size_t n = std::min<std::size_t>(chunk_, end_ - cursor);
@@ -99,6 +100,7 @@ void ReplayDevice::push_chunk(std::uint64_t room) {
     if (end_ == source_->samples.size() && next_loss_ < losses.size() &&
         losses[next_loss_].ordinal == end_) {
       buffer_.lose(losses[next_loss_].lost);
+      damaged_ += losses[next_loss_].damaged;
       ++next_loss_;
     }
     buffer_.finish();
@@ -169,6 +171,7 @@ DeviceStatus ReplayDevice::status() const {
   s.temperature_c = temperature_at_cursor();
   s.delivered_samples = b.delivered;
   s.lost_samples = b.lost;
+  s.source_damaged_samples = damaged_.load();
   s.buffered_samples = b.buffered;
   return s;
 }

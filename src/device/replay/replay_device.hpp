@@ -70,6 +70,7 @@ class ReplayDevice final : public Device {
   // Replay position: touched by the producer, read by status().
   std::atomic<std::size_t> cursor_{0};
   std::size_t next_loss_ = 0;  ///< index into source_->losses
+  std::atomic<std::uint64_t> damaged_{0};  ///< of the losses played, samples the file lost
   std::atomic<bool> done_{false};
 
   std::thread producer_;

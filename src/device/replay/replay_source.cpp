@@ -28,23 +28,28 @@ void take_recording(ReplaySource& src, io::RecordingContents& rec) {
                    [](const Item& a, const Item& b) { return a.first_index < b.first_index; });
   src.samples.reserve(rec.samples.size());
   std::uint64_t pos = items.empty() ? 0 : items.front().first_index;
-  std::uint64_t pending = 0;
+  std::uint64_t pending = 0, damaged = 0;
   for (const Item& it : items) {
-    if (it.first_index > pos) pending += it.first_index - pos;  // neither sample nor gap
+    if (it.first_index > pos) {  // neither sample nor gap: the file lost them
+      pending += it.first_index - pos;
+      damaged += it.first_index - pos;
+    }
     if (it.first_index + it.count <= pos) continue;             // overlaps what came before
     const std::uint64_t skip = pos > it.first_index ? pos - it.first_index : 0;
     if (it.gap) {
       pending += it.count - skip;
     } else {
-      if (pending > 0) src.losses.push_back({src.samples.size(), pending});
-      pending = 0;
+      if (pending > 0) src.losses.push_back({src.samples.size(), pending, damaged});
+      pending = damaged = 0;
       const auto begin = rec.samples.begin() + static_cast<std::ptrdiff_t>(it.offset + skip);
       src.samples.insert(src.samples.end(), begin,
                          begin + static_cast<std::ptrdiff_t>(it.count - skip));
     }
     pos = it.first_index + it.count;
   }
-  if (pending > 0) src.losses.push_back({src.samples.size(), pending});
+  // A chunk cut short at the end announced its samples: they are lost to the cut.
+  const std::uint64_t cut = rec.recovery.cut_chunk_samples.value_or(0);
+  if (pending + cut > 0) src.losses.push_back({src.samples.size(), pending + cut, damaged + cut});
 }
 
 }  // namespace

@@ -18,6 +18,9 @@ namespace helix::replay {
 struct Loss {
   std::size_t ordinal = 0;
   std::uint64_t lost = 0;
+  /// Of `lost`, the samples the file itself lost (damaged or cut chunks); the rest are the
+  /// recording's gap records (lost by the device that recorded it).
+  std::uint64_t damaged = 0;
   friend bool operator==(const Loss&, const Loss&) = default;
 };
 

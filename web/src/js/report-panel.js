@@ -16,6 +16,15 @@ export function initReportPanel(panel) {
       ['mesh', `stepsize ${report.mesh?.stepsize ?? '—'}: ${fmt(report.mesh?.vertices)} vertices, ${fmt(report.mesh?.triangles)} triangles`],
       ['timing', Object.entries(report.timing_ms || {}).map(([k, v]) => `${k} ${fmt(v, 1)} ms`).join(' · ')],
     ];
+    // What the reader recovered from a damaged or cut recording (input.recovery, .hxs only).
+    const r = report.input?.recovery;
+    if (r) {
+      rows.splice(1, 0, ['recovery', r.intact
+        ? `intact · ${fmt(report.input?.lost_samples)} samples lost in the device`
+        : `damaged: ${fmt(r.samples_lost_to_damage)} samples lost to damage · ${fmt(r.damaged_regions)} regions (${fmt(r.damaged_bytes)} bytes) skipped · `
+          + `${r.cut_bytes ? `cut short (${fmt(r.cut_bytes)} bytes lost) · ` : ''}${r.clean_close ? 'closed cleanly' : 'not closed cleanly'}`]);
+    }
+    if (p.damaged_samples) rows.splice(2, 0, ['damaged', `${fmt(p.damaged_samples)} samples with a non-finite or impossible range or E2 skipped`]);
     summary.replaceChildren(...rows.map(([k, v]) => el('div', { class: 'result' }, el('span', {}, k), el('span', { id: `report-${k}` }, v))));
     raw.textContent = JSON.stringify(report, null, 2);
   });
