@@ -1,8 +1,11 @@
 #include "process/scan_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <string>
 
+#include "core/error.hpp"
 #include "io/format_detect.hpp"
 #include "io/organized_scan.hpp"
 #include "io/raw_scan.hpp"
@@ -41,6 +44,30 @@ void read_raw(const ScanInput& in, const PreprocessOptions& options, ProcessedSc
   scan.rig = raw.rig;
 }
 
+/// A scan with no point is refused, exit 3 naming the file (docs/errors.md): a recording cut
+/// inside its first chunk, one of zero chunks or of only invalid samples, an empty point cloud.
+/// The stages have nothing to work on, and empty outputs would look like a scan of nothing.
+void require_usable(const ProcessedScan& scan) {
+  if (scan.pre) {
+    const PreprocessResult& p = *scan.pre;
+    if (p.points > 0) return;
+    std::string why = std::to_string(p.input_samples) + " samples read";
+    if (p.input_samples > 0)
+      why += ": " + std::to_string(p.unplaced_samples) + " unplaced (" +
+             std::to_string(p.damaged_samples) + " of them damaged), " +
+             std::to_string(p.no_range_samples) + " without a range";
+    if (scan.input.recovery && !scan.input.recovery->intact())
+      why += "; the recording is damaged or cut short (helixscan inspect tells what it holds)";
+    throw Error::input(scan.input.path, "no usable sample, no point to process (" + why + ")");
+  }
+  const auto valid = scan.organized.has(channel::kValid)
+                         ? scan.organized.find<std::uint8_t>(channel::kValid)
+                         : std::span<const std::uint8_t>();
+  if (std::none_of(valid.begin(), valid.end(), [](std::uint8_t v) { return v != 0; }))
+    throw Error::input(scan.input.path, "no valid point to process (" +
+                                            std::to_string(scan.organized.size()) + " cells)");
+}
+
 }  // namespace
 
 std::uint64_t processing_steps(const PipelineOptions& options) {
@@ -54,6 +81,7 @@ ProcessedScan process_scan(const ScanInput& in, const PipelineOptions& options,
     read_organized(in, scan);
   else
     read_raw(in, options.preprocess, scan, progress);
+  require_usable(scan);
   if (progress) progress(2);
   std::uint64_t done = 2;
   scan.options = options;

@@ -14,3 +14,7 @@ target_compile_definitions(test_end_to_end PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:
 add_dependencies(test_end_to_end helixscan)
 # Walks the CLI11 app main builds (cli/verbs.cpp) in-process.
 helix_test(test_flags SOURCES test_flags.cpp LIBS helix_cli)
+# Hostile inputs under an address-space and a time limit (issue 17).
+helix_test(test_hostile_inputs SOURCES test_hostile_inputs.cpp LIBS helix_io)
+target_compile_definitions(test_hostile_inputs PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_hostile_inputs helixscan)

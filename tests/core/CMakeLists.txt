@@ -4,3 +4,4 @@ helix_test(test_acquisition_params SOURCES test_acquisition_params.cpp LIBS heli
 helix_test(test_grid SOURCES test_grid.cpp LIBS helix_core)
 helix_test(test_e2_unwrap SOURCES test_e2_unwrap.cpp LIBS helix_core)
 helix_test(test_jump_counter SOURCES test_jump_counter.cpp LIBS helix_core)
+helix_test(test_json_read SOURCES test_json_read.cpp LIBS helix_core)

@@ -74,6 +74,22 @@ TEST(Params, IntegerGivenAsWholeFloatIsAccepted) {
   EXPECT_EQ(o.stepsize, 100);
 }
 
+// Issue 17: 1e12 is a whole number but no int; it was cast to -2147483648 and reported as that.
+TEST(Params, WholeFloatsBeyondTheIntegerTypeAreRefusedNotWrapped) {
+  for (const char* text : {R"({"stepsize":1e12})", R"({"stepsize":-1e12})", R"({"stepsize":3e9})",
+                           R"({"stepsize":1e300})"}) {
+    Opts o;
+    try {
+      Opts::params().apply_json(o, nlohmann::json::parse(text), "c.json", ErrorKind::input);
+      ADD_FAILURE() << text << " accepted as " << o.stepsize;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.exit_code(), 3);
+      EXPECT_NE(std::string(e.what()).find("'stepsize'"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("-2147483648"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Params, DescribeListsDefaultsAndRanges) {
   const auto d = Opts::params().describe();
   ASSERT_EQ(d.size(), 4u);
