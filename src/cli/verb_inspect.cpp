@@ -281,10 +281,7 @@ int inspect(const InspectOptions& o) {
     return 0;
   }
   if (format == io::FileFormat::unknown)
-    throw Error::input(o.file,
-                       "not a file helixscan reads: expected a .hxs recording, the "
-                       "thesis' acquisition text, PLY, or a real-sensor scan (3DTK .3d, Ouster "
-                       "pcap with its .json, PCD, SICK scan CSV)");
+    throw Error::input(o.file, io::unreadable_format_reason(o.file));
   const nlohmann::json summary = format == io::FileFormat::ply
                                      ? ply_summary(io::read_ply(o.file), o.file)
                                      : text_summary(io::read_thesis_text(o.file, default_rig_profile()), o.file);

@@ -50,8 +50,7 @@ RawScan load_raw_scan(const std::string& path, const std::optional<RigProfile>& 
                                    "recording or the thesis' acquisition text");
     case FileFormat::unknown: break;
   }
-  throw Error::input(path, "unrecognised format: expected a .hxs recording or the thesis' "
-                           "acquisition text (range_mm RawE1 E2_deg amplitude [temperature_c])");
+  throw Error::input(path, unreadable_format_reason(path));
 }
 
 }  // namespace helix::io

@@ -281,5 +281,40 @@ TEST(HostileInputs, DeeplyNestedJsonEveryWhereIsRefusedNamingTheDepth) {
   }
 }
 
+TEST(HostileInputs, MissingInputOrADirectoryIsExit3NamingThePathAndTheOsError) {
+  const std::string dir = test::test_dir();
+  const std::string missing = dir + "/missing.hxs";
+  for (const auto& [path, os_error] : {std::pair<std::string, std::string>{missing, "No such file"},
+                                       std::pair<std::string, std::string>{dir, "Is a directory"}}) {
+    for (const std::string& args :
+         {"process " + path + " -o " + dir + "/o", "convert " + path + " -o " + dir + "/x.ply",
+          "inspect " + path,
+          "acquire --device replay:" + path + " -o " + dir + "/r.hxs --as-fast-as-possible"}) {
+      SCOPED_TRACE(args);
+      const test::CliRun r = test::helixscan(args);
+      EXPECT_EQ(r.exit_code, 3) << r.err;
+      EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(os_error), std::string::npos) << r.err;
+    }
+  }
+}
+
+TEST(HostileInputs, UnreadableFormatsSayWhatIsReadAndPcapngSaysItIsPcapng) {
+  const std::string dir = test::test_dir();
+  const std::string junk = write(dir + "/junk.bin", std::string("\x01\x02 not a scan\n", 15));
+  const std::string pcapng =
+      write(dir + "/capture.pcapng", std::string("\x0a\x0d\x0d\x0a\x1c\0\0\0\x4d\x3c\x2b\x1a", 12));
+  for (const std::string& verb : {"process", "convert", "inspect"}) {
+    const std::string out = verb == "inspect" ? "" : " -o " + dir + "/o.ply";
+    test::CliRun r = test::helixscan(verb + " " + junk + out);
+    EXPECT_EQ(r.exit_code, 3) << verb << ": " << r.err;
+    for (const char* format : {".hxs", "thesis", "PLY", "PCD", "Ouster", "SICK", "3DTK"})
+      EXPECT_NE(r.err.find(format), std::string::npos) << verb << ": " << r.err;
+    r = test::helixscan(verb + " " + pcapng + out);
+    EXPECT_EQ(r.exit_code, 3) << verb << ": " << r.err;
+    EXPECT_NE(r.err.find("pcapng"), std::string::npos) << verb << ": " << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace helix

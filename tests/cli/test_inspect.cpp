@@ -96,7 +96,7 @@ TEST(Inspect, BadFilesExitThree) {
   EXPECT_EQ(r.exit_code, 3);
   r = helixscan("inspect " + write_file("inspect_words.txt", "hello\nworld\n"));
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("not a file helixscan reads"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unrecognised format: helixscan reads"), std::string::npos) << r.err;
 }
 
 TEST(Inspect, OtherFormatsGiveTheirNameAndSize) {

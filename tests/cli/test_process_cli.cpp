@@ -101,7 +101,8 @@ TEST(ProcessCli, BadUsageIsExit2) {
   const auto r = helixscan("process " + kDemo + " -o " + dir + " --max-reported-jumps -1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("max-reported-jumps"), std::string::npos) << r.err;
-  EXPECT_EQ(helixscan("process " + dir + "/missing.txt -o " + dir).exit_code, 2);
+  // A missing input is a bad input (exit 3, docs/errors.md), not bad usage.
+  EXPECT_EQ(helixscan("process " + dir + "/missing.txt -o " + dir).exit_code, 3);
   EXPECT_EQ(helixscan("").exit_code, 2);
 }
 
