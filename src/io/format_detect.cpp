@@ -107,15 +107,7 @@ FileFormat detect_format_bytes(std::span<const std::byte> head) {
   return FileFormat::unknown;
 }
 
-std::string unreadable_format_reason(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[4] = {0, 0, 0, 0};
-  in.read(reinterpret_cast<char*>(magic), 4);
-  // pcapng's section header block type, the same in either byte order.
-  if (in.gcount() == 4 && magic[0] == 0x0a && magic[1] == 0x0d && magic[2] == 0x0d &&
-      magic[3] == 0x0a)
-    return "is a pcapng capture, which helixscan does not read: it reads libpcap captures "
-           "(convert one with: editcap -F pcap IN.pcapng OUT.pcap)";
+std::string unreadable_format_reason(const std::string&) {
   return "unrecognised format: helixscan reads .hxs recordings and the thesis' acquisition text "
          "(raw helix scans), PLY point clouds, and the real-sensor scans 3DTK .3d, PCD, Ouster "
          "libpcap capture (with its .json) and SICK scan CSV, recognised by content";

@@ -18,8 +18,8 @@ FileFormat detect_format(const std::string& path);
 /// The same on the first bytes of a file (up to kDetectBytes are looked at).
 FileFormat detect_format_bytes(std::span<const std::byte> head);
 
-/// Why `path` (detected as unknown) cannot be read, for Error::input: a pcapng capture says so
-/// (helixscan reads libpcap), anything else lists every format helixscan reads.
+/// Why `path` (detected as unknown) cannot be read, for Error::input: every format helixscan
+/// reads, so that no verb names only the ones it happens to read itself.
 std::string unreadable_format_reason(const std::string& path);
 
 /// How much of a file detection reads.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -89,7 +90,11 @@ TEST(Flags, EveryNumericFlagRefusesBadValuesNamingItselfAndItsRange) {
     const double lo = m[3] == "-inf" ? -INFINITY : std::stod(m[3]);
     const double hi = m[4] == "inf" ? INFINITY : std::stod(m[4]);
     auto text = [&](double v) {
-      return integer ? std::to_string(static_cast<long long>(v)) : std::to_string(v);
+      if (integer) return std::to_string(static_cast<long long>(v));
+      std::ostringstream out;
+      out.precision(17);
+      out << v;
+      return out.str();
     };
     std::vector<std::string> bad = {"", " ", "abc", "nan", "inf", "-inf", "1e400", "5x", "0x10"};
     if (integer) bad.insert(bad.end(), {"1.5", "1e3", "99999999999999999999"});
@@ -101,7 +106,8 @@ TEST(Flags, EveryNumericFlagRefusesBadValuesNamingItselfAndItsRange) {
       EXPECT_TRUE(std::regex_search(e, range_re)) << "'" << value << "': " << e;
     }
     // The range the message states is the one that is accepted.
-    const double inside = exclusive ? (std::isfinite(hi) ? hi : lo + 1) : (std::isfinite(lo) ? lo : hi);
+    const double inside = exclusive ? (std::isfinite(hi) ? hi : lo + 1)
+                                    : (std::isfinite(lo) ? lo : (std::isfinite(hi) ? hi : 0.0));
     const std::string ok = text(inside);
     EXPECT_EQ(validation_error(f, ok), "") << ok;
   }

@@ -299,20 +299,15 @@ TEST(HostileInputs, MissingInputOrADirectoryIsExit3NamingThePathAndTheOsError) {
   }
 }
 
-TEST(HostileInputs, UnreadableFormatsSayWhatIsReadAndPcapngSaysItIsPcapng) {
+TEST(HostileInputs, UnreadableFormatsSayEveryFormatThatIsRead) {
   const std::string dir = test::test_dir();
   const std::string junk = write(dir + "/junk.bin", std::string("\x01\x02 not a scan\n", 15));
-  const std::string pcapng =
-      write(dir + "/capture.pcapng", std::string("\x0a\x0d\x0d\x0a\x1c\0\0\0\x4d\x3c\x2b\x1a", 12));
   for (const std::string& verb : {"process", "convert", "inspect"}) {
     const std::string out = verb == "inspect" ? "" : " -o " + dir + "/o.ply";
-    test::CliRun r = test::helixscan(verb + " " + junk + out);
+    const test::CliRun r = test::helixscan(verb + " " + junk + out);
     EXPECT_EQ(r.exit_code, 3) << verb << ": " << r.err;
     for (const char* format : {".hxs", "thesis", "PLY", "PCD", "Ouster", "SICK", "3DTK"})
       EXPECT_NE(r.err.find(format), std::string::npos) << verb << ": " << r.err;
-    r = test::helixscan(verb + " " + pcapng + out);
-    EXPECT_EQ(r.exit_code, 3) << verb << ": " << r.err;
-    EXPECT_NE(r.err.find("pcapng"), std::string::npos) << verb << ": " << r.err;
   }
 }
 
