@@ -29,7 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             helix::parse_json(text, "fuzz-pipeline.json", "", helix::ErrorKind::usage),
             "fuzz-pipeline.json");
         break;
-      default: helix::io::parse_ouster_metadata(text, "fuzz-ouster.json"); break;
+      default:
+        helix::io::parse_ouster_metadata(text, "fuzz-ouster.json");
+        break;
     }
   } catch (const helix::Error&) {
   }

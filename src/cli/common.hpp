@@ -39,8 +39,8 @@ CLI::Option* add_number_flag(CLI::App& app, V& value, ParamSpec spec, const std:
     spec.min = std::max(spec.min, static_cast<double>(std::numeric_limits<V>::min()));
     spec.max = std::min(spec.max, static_cast<double>(std::numeric_limits<V>::max()));
   }
-  const std::string def = std::is_integral_v<V> ? std::to_string(value)
-                                                : help_number(static_cast<double>(value));
+  const std::string def =
+      std::is_integral_v<V> ? std::to_string(value) : help_number(static_cast<double>(value));
   const std::string flag = "--" + spec.flag;
   const std::string type =
       !spec.unit.empty() ? spec.unit : (std::is_integral_v<V> ? "INTEGER" : "NUMBER");

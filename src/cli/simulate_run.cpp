@@ -50,8 +50,8 @@ class Output {
     } else {
       text_.open(path, std::ios::binary | std::ios::trunc);
       if (!text_)
-        throw Error::device(path, std::string("cannot create the output file: ") +
-                                      std::strerror(errno));
+        throw Error::device(path,
+                            std::string("cannot create the output file: ") + std::strerror(errno));
     }
   }
   void append(const SampleBlock& b) {
@@ -61,8 +61,8 @@ class Output {
       io::write_thesis_text(text_, b.samples, /*with_temperature=*/true, /*header=*/written_ == 0,
                             path_);
       if (!text_)
-        throw Error::device(path_, std::string("writing the thesis text failed: ") +
-                                       std::strerror(errno));
+        throw Error::device(path_,
+                            std::string("writing the thesis text failed: ") + std::strerror(errno));
     }
     written_ += b.samples.size();
   }

@@ -25,17 +25,16 @@ std::size_t first_too_deep(std::string_view text, int max_depth) {
   return std::string_view::npos;
 }
 
-nlohmann::json parse_json(std::string_view text, const std::string& source,
-                          const std::string& what, ErrorKind kind, std::size_t byte_base,
-                          ByteWhere where_at) {
+nlohmann::json parse_json(std::string_view text, const std::string& source, const std::string& what,
+                          ErrorKind kind, std::size_t byte_base, ByteWhere where_at) {
   auto at = [&](std::size_t byte) {
     return where_at ? where_at(source, byte_base + byte)
                     : source + ": byte " + std::to_string(byte_base + byte);
   };
   if (const std::size_t deep = first_too_deep(text); deep != std::string_view::npos)
-    throw Error(kind, at(deep),
-                what + "not valid JSON: nested deeper than " +
-                    std::to_string(kMaxJsonDepth) + " levels");
+    throw Error(
+        kind, at(deep),
+        what + "not valid JSON: nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   try {
     return nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {

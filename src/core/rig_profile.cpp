@@ -1,4 +1,3 @@
-#include "core/json_read.hpp"
 #include "core/rig_profile.hpp"
 
 #include <algorithm>
@@ -7,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/json_read.hpp"
 #include "core/params_json.hpp"
 
 namespace helix {

@@ -29,8 +29,8 @@ struct PreprocessResult {
   std::uint64_t input_samples = 0;
   std::uint64_t averaged_from_samples = 0;  ///< samples with a range that went into points
   std::uint64_t no_range_samples = 0;       ///< placed, but range 0 / filtered / weak: no point
-  std::uint64_t unplaced_samples = 0;  ///< encoder unknown, RawE1 outside 1..N, or damaged
-  std::uint64_t damaged_samples = 0;   ///< of those, damaged (is_damaged, core/sample.hpp)
+  std::uint64_t unplaced_samples = 0;       ///< encoder unknown, RawE1 outside 1..N, or damaged
+  std::uint64_t damaged_samples = 0;        ///< of those, damaged (is_damaged, core/sample.hpp)
   std::uint64_t points = 0;                 ///< cells with a valid point
 };
 

@@ -39,8 +39,8 @@ void read_raw(const ScanInput& in, const PreprocessOptions& options, ProcessedSc
   // coordinates exist and never makes those channels (bench_process, peak memory).
   scan.pre = preprocess_points(std::move(raw.samples), raw.rig, options);
   scan.read_times.emplace_back("preprocess", ms_since(t));
-  scan.input = {raw.path,         io::raw_format_name(raw.format), samples,
-                raw.gaps,         raw.lost_samples,                raw.recovery};
+  scan.input = {raw.path,    io::raw_format_name(raw.format), samples, raw.gaps, raw.lost_samples,
+                raw.recovery};
   scan.rig = raw.rig;
 }
 

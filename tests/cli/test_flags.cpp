@@ -28,12 +28,13 @@ std::unique_ptr<CLI::App> make_app(helix::cli::VerbResult& result) {
   auto app = std::make_unique<CLI::App>("helixscan", "helixscan");
   app->require_subcommand(1);
   helix::cli::add_verbs(*app, result);
-  for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; }))
-    sub->callback([] {});
+  for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) sub->callback([] {});
   return app;
 }
 
-bool is_text(const std::string& type) { return type.rfind("TEXT", 0) == 0; }
+bool is_text(const std::string& type) {
+  return type.rfind("TEXT", 0) == 0;
+}
 
 std::vector<NumericFlag> numeric_flags() {
   helix::cli::VerbResult result;

@@ -4,6 +4,7 @@
 /// usage file). Each run is a child `helixscan` under an address-space limit (RLIMIT_AS; not under
 /// ASan, which reserves terabytes of shadow up front) and a wall-clock limit.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -12,7 +13,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -28,7 +28,7 @@
 namespace helix {
 namespace {
 
-constexpr std::size_t kSamples = 30000;         // 1.2 MB of samples: the case
+constexpr std::size_t kSamples = 30000;            // 1.2 MB of samples: the case
 constexpr rlim_t kAddressSpace = rlim_t{1} << 30;  // 1 GiB: the cases took 1.9 and 8.8 GB
 constexpr double kWallSeconds = 60.0;
 
@@ -60,8 +60,9 @@ Outcome run_limited(const std::vector<std::string>& args, const std::string& err
     _exit(127);
   }
   Outcome o;
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(kWallSeconds * (HELIX_TEST_SANITIZED ? 4 : 1));
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration<double>(kWallSeconds * (HELIX_TEST_SANITIZED ? 4 : 1));
   int status = 0;
   while (waitpid(pid, &status, WNOHANG) == 0) {
     if (std::chrono::steady_clock::now() > deadline) {
@@ -141,39 +142,46 @@ const std::vector<std::pair<std::string, SampleRule>>& hostile_rules() {
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   static const std::vector<std::pair<std::string, SampleRule>> rules = {
-      {"raw_e1_counts_down", [](Sample& s, std::size_t i, std::mt19937&) {
+      {"raw_e1_counts_down",
+       [](Sample& s, std::size_t i, std::mt19937&) {
          s.raw_e1 = static_cast<std::uint32_t>(kSamples - i);
        }},
-      {"raw_e1_counts_down_within_a_turn", [](Sample& s, std::size_t i, std::mt19937&) {
+      {"raw_e1_counts_down_within_a_turn",
+       [](Sample& s, std::size_t i, std::mt19937&) {
          s.raw_e1 = static_cast<std::uint32_t>(6152 - i % 6152);
        }},
-      {"raw_e1_random", [](Sample& s, std::size_t, std::mt19937& r) {
+      {"raw_e1_random",
+       [](Sample& s, std::size_t, std::mt19937& r) {
          s.raw_e1 = 1 + static_cast<std::uint32_t>(r() % 6152);
        }},
-      {"raw_e1_random_any", [](Sample& s, std::size_t, std::mt19937& r) {
-         s.raw_e1 = static_cast<std::uint32_t>(r());
-       }},
-      {"e2_inf_once", [inf](Sample& s, std::size_t i, std::mt19937&) {
+      {"raw_e1_random_any",
+       [](Sample& s, std::size_t, std::mt19937& r) { s.raw_e1 = static_cast<std::uint32_t>(r()); }},
+      {"e2_inf_once",
+       [inf](Sample& s, std::size_t i, std::mt19937&) {
          if (i == 5000) s.e2_deg = inf;
        }},
-      {"e2_1e20_once", [](Sample& s, std::size_t i, std::mt19937&) {
+      {"e2_1e20_once",
+       [](Sample& s, std::size_t i, std::mt19937&) {
          if (i == 5000) s.e2_deg = 1e20;
        }},
       {"e2_nan_everywhere", [nan](Sample& s, std::size_t, std::mt19937&) { s.e2_deg = nan; }},
-      {"e2_huge_random", [](Sample& s, std::size_t, std::mt19937& r) {
+      {"e2_huge_random",
+       [](Sample& s, std::size_t, std::mt19937& r) {
          s.e2_deg = std::ldexp(1.0, static_cast<int>(r() % 2000) - 1000);
        }},
-      {"range_non_finite", [inf, nan](Sample& s, std::size_t i, std::mt19937&) {
-         s.range_m = i % 2 ? inf : nan;
-       }},
-      {"range_huge", [](Sample& s, std::size_t i, std::mt19937&) {
+      {"range_non_finite",
+       [inf, nan](Sample& s, std::size_t i, std::mt19937&) { s.range_m = i % 2 ? inf : nan; }},
+      {"range_huge",
+       [](Sample& s, std::size_t i, std::mt19937&) {
          s.range_m = i % 3 == 0 ? 1e300 : (i % 3 == 1 ? -1e300 : 1e9);
        }},
-      {"all_without_range", [](Sample& s, std::size_t, std::mt19937&) {
+      {"all_without_range",
+       [](Sample& s, std::size_t, std::mt19937&) {
          s.range_m = 0;
          s.status = sample_status::kWeakSignal;
        }},
-      {"time_backwards", [](Sample& s, std::size_t i, std::mt19937&) {
+      {"time_backwards",
+       [](Sample& s, std::size_t i, std::mt19937&) {
          s.time_ns = -static_cast<std::int64_t>(i) * 1000000000000LL;
        }},
   };
@@ -210,14 +218,15 @@ TEST(HostileInputs, FilesWithoutAUsableSampleAreExit3NamingTheFile) {
     const std::string bytes = test::slurp(dir + "/whole.hxs");
     std::uint32_t json_bytes = 0;
     for (int i = 3; i >= 0; --i)
-      json_bytes = json_bytes << 8 | static_cast<unsigned char>(bytes[12 + static_cast<std::size_t>(i)]);
+      json_bytes =
+          json_bytes << 8 | static_cast<unsigned char>(bytes[12 + static_cast<std::size_t>(i)]);
     files.push_back(write(dir + "/cut.hxs", bytes.substr(0, 16 + json_bytes + 4 + 100)));
   }
-  files.push_back(write_recording(
-      dir + "/all-invalid.hxs", stream(3000, [](Sample& s, std::size_t, std::mt19937&) {
-        s.range_m = 0;
-        s.status = sample_status::kWeakSignal;
-      })));
+  files.push_back(write_recording(dir + "/all-invalid.hxs",
+                                  stream(3000, [](Sample& s, std::size_t, std::mt19937&) {
+                                    s.range_m = 0;
+                                    s.status = sample_status::kWeakSignal;
+                                  })));
   files.push_back(write(dir + "/empty.pcd",
                         "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
                         "WIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n"));
@@ -232,14 +241,17 @@ TEST(HostileInputs, FilesWithoutAUsableSampleAreExit3NamingTheFile) {
 TEST(HostileInputs, HugeHeaderCountsEndInBoundedTimeAndMemory) {
   const std::string dir = test::test_dir();
   const std::vector<std::pair<std::string, std::string>> files = {
-      {"huge.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                   "WIDTH 4000000000\nHEIGHT 4000000000\nVIEWPOINT 0 0 0 1 0 0 0\n"
-                   "POINTS 16000000000000000000\nDATA binary\n\x01\x02"},
-      {"huge-ascii.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                         "WIDTH 100000\nHEIGHT 100000\nVIEWPOINT 0 0 0 1 0 0 0\n"
-                         "POINTS 10000000000\nDATA ascii\n1 2 3\n"},
-      {"huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\n"
-                   "property float x\nproperty float y\nproperty float z\nend_header\n\x01"},
+      {"huge.pcd",
+       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+       "WIDTH 4000000000\nHEIGHT 4000000000\nVIEWPOINT 0 0 0 1 0 0 0\n"
+       "POINTS 16000000000000000000\nDATA binary\n\x01\x02"},
+      {"huge-ascii.pcd",
+       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+       "WIDTH 100000\nHEIGHT 100000\nVIEWPOINT 0 0 0 1 0 0 0\n"
+       "POINTS 10000000000\nDATA ascii\n1 2 3\n"},
+      {"huge.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\n"
+       "property float x\nproperty float y\nproperty float z\nend_header\n\x01"},
       {"huge.3d", "100000 x 100000\n1 2 3\n"},
   };
   for (const auto& [name, text] : files) {
@@ -257,8 +269,8 @@ TEST(HostileInputs, DeeplyNestedJsonEveryWhereIsRefusedNamingTheDepth) {
     for (int i = 0; i < 50000; ++i) s += "{\"a\":";
     return s;
   }();
-  const std::string recording = write_recording(
-      dir + "/ok.hxs", stream(3000, [](Sample&, std::size_t, std::mt19937&) {}));
+  const std::string recording =
+      write_recording(dir + "/ok.hxs", stream(3000, [](Sample&, std::size_t, std::mt19937&) {}));
   for (const std::string& text : {deep, deep_objects}) {
     const std::string f = write(dir + "/deep.json", text);
     struct Case {
@@ -284,8 +296,9 @@ TEST(HostileInputs, DeeplyNestedJsonEveryWhereIsRefusedNamingTheDepth) {
 TEST(HostileInputs, MissingInputOrADirectoryIsExit3NamingThePathAndTheOsError) {
   const std::string dir = test::test_dir();
   const std::string missing = dir + "/missing.hxs";
-  for (const auto& [path, os_error] : {std::pair<std::string, std::string>{missing, "No such file"},
-                                       std::pair<std::string, std::string>{dir, "Is a directory"}}) {
+  for (const auto& [path, os_error] :
+       {std::pair<std::string, std::string>{missing, "No such file"},
+        std::pair<std::string, std::string>{dir, "Is a directory"}}) {
     for (const std::string& args :
          {"process " + path + " -o " + dir + "/o", "convert " + path + " -o " + dir + "/x.ply",
           "inspect " + path,

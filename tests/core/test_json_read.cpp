@@ -1,17 +1,19 @@
 /// core/json_read: the one JSON reader every JSON input goes through refuses nesting deeper than
 /// kMaxJsonDepth before nlohmann's parser sees it, naming the source and the byte (issue 17).
 
-#include "core/json_read.hpp"
-
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/json_read.hpp"
+
 namespace helix {
 namespace {
 
-std::string nested_arrays(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+std::string nested_arrays(int depth) {
+  return std::string(depth, '[') + std::string(depth, ']');
+}
 
 std::string nested_objects(int depth) {
   std::string s;

@@ -201,8 +201,7 @@ TEST(WebSecurity, StateChangesFromAnotherOriginAre403) {
   auto c = s.client();
   const std::string own = "http://127.0.0.1:" + std::to_string(s.port);
   for (const httplib::Headers& h :
-       {httplib::Headers{{"Origin", "http://127.0.0.1:1"}},
-        httplib::Headers{{"Origin", "null"}},
+       {httplib::Headers{{"Origin", "http://127.0.0.1:1"}}, httplib::Headers{{"Origin", "null"}},
         httplib::Headers{{"Origin", "http://evil.example"}},
         httplib::Headers{{"Sec-Fetch-Site", "cross-site"}},
         httplib::Headers{{"Sec-Fetch-Site", "same-site"}}}) {
@@ -226,8 +225,8 @@ TEST(WebSecurity, StateChangesFromAnotherOriginAre403) {
 TEST(WebSecurity, NonJsonBodiesAre415WhateverTheirSize) {
   TestServer s;
   auto c = s.client();
-  for (const std::string type : {"text/plain", "application/x-www-form-urlencoded",
-                                 "multipart/form-data; boundary=x", ""}) {
+  for (const std::string type :
+       {"text/plain", "application/x-www-form-urlencoded", "multipart/form-data; boundary=x", ""}) {
     auto r = c->Post("/api/exit", "{}", type);
     ASSERT_TRUE(r) << type;
     EXPECT_EQ(r->status, 415) << type;
@@ -267,8 +266,10 @@ TEST(WebSecurity, ChunkedBodiesAreRefusedBeforeTheyAreRead) {
   auto big = c->Post(
       "/api/plan",
       [&](std::size_t offset, httplib::DataSink& sink) {
-        if (offset < (std::size_t{64} << 20)) sink.write(block.data(), block.size());
-        else sink.done();
+        if (offset < (std::size_t{64} << 20))
+          sink.write(block.data(), block.size());
+        else
+          sink.done();
         return true;
       },
       "application/json");
