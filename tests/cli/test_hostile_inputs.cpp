@@ -11,12 +11,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <thread>
@@ -322,6 +324,47 @@ TEST(HostileInputs, UnreadableFormatsSayEveryFormatThatIsRead) {
     for (const char* format : {".hxs", "thesis", "PLY", "PCD", "Ouster", "SICK", "3DTK"})
       EXPECT_NE(r.err.find(format), std::string::npos) << verb << ": " << r.err;
   }
+}
+
+// Issue 17: three CRC-damaged chunks of ten (3 000 of 10 000 samples) were reported as
+// lost_samples 0; the report now carries what the reader recovered, and a replay names the loss.
+TEST(HostileInputs, DamageTheReaderRecoveredFromIsReportedAndNamedInAReplay) {
+  const std::string dir = test::test_dir();
+  const std::string path = dir + "/damaged.hxs";
+  const std::vector<Sample> samples = stream(10000, [](Sample&, std::size_t, std::mt19937&) {});
+  std::vector<std::size_t> begins;
+  {
+    io::RecordingWriter w;
+    io::RecordingHeader h;
+    h.device.name = "sim:hostile";
+    w.open(path, h);
+    for (std::size_t i = 0; i < 10; ++i) {
+      begins.push_back(w.counters().bytes);
+      w.append(i * 1000, 0, std::span(samples).subspan(i * 1000, 1000));
+    }
+    w.close();
+  }
+  std::string bytes = test::slurp(path);
+  for (const std::size_t chunk : {2, 5, 7}) bytes[begins[chunk] + 32 + 400] ^= 0x40;
+  write(path, bytes);
+
+  const test::CliRun run = test::helixscan("process " + path + " -o " + dir + "/out");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse(test::slurp(dir + "/out/report.json"));
+  const nlohmann::json& rec = report.at("input").at("recovery");
+  EXPECT_EQ(rec.at("intact"), false);
+  EXPECT_EQ(rec.at("clean_close"), true);
+  EXPECT_EQ(rec.at("damaged_regions"), 3);
+  EXPECT_EQ(rec.at("samples_lost_to_damage"), 3000);
+  EXPECT_EQ(report.at("input").at("lost_samples"), 0);  // the device lost none
+  EXPECT_EQ(report.at("input").at("samples"), 7000);
+
+  const test::CliRun replay = test::helixscan("acquire --device replay:" + path + " -o " + dir +
+                                              "/again.hxs --as-fast-as-possible");
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_NE(replay.err.find("0 in the device's buffer, 3000 to damage in the replayed file"),
+            std::string::npos)
+      << replay.err;
 }
 
 }  // namespace
