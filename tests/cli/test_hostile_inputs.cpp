@@ -20,6 +20,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -345,7 +346,7 @@ TEST(HostileInputs, DamageTheReaderRecoveredFromIsReportedAndNamedInAReplay) {
     w.close();
   }
   std::string bytes = test::slurp(path);
-  for (const std::size_t chunk : {2, 5, 7}) bytes[begins[chunk] + 32 + 400] ^= 0x40;
+  for (const std::size_t chunk : {std::size_t{2}, std::size_t{5}, std::size_t{7}}) bytes[begins[chunk] + 32 + 400] ^= 0x40;
   write(path, bytes);
 
   const test::CliRun run = test::helixscan("process " + path + " -o " + dir + "/out");

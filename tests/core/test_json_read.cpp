@@ -12,7 +12,8 @@ namespace helix {
 namespace {
 
 std::string nested_arrays(int depth) {
-  return std::string(depth, '[') + std::string(depth, ']');
+  const auto n = static_cast<std::size_t>(depth);
+  return std::string(n, '[') + std::string(n, ']');
 }
 
 std::string nested_objects(int depth) {
@@ -32,14 +33,14 @@ TEST(JsonRead, DepthUpToTheLimitParses) {
 TEST(JsonRead, DeeperIsAnInputErrorNamingSourceByteAndDepth) {
   for (const int depth : {kMaxJsonDepth + 1, 1000, 100000, 1000000}) {
     for (const std::string& text :
-         {nested_arrays(depth), nested_objects(depth), std::string(depth, '[')}) {
+         {nested_arrays(depth), nested_objects(depth), std::string(static_cast<std::size_t>(depth), '[')}) {
       try {
         parse_json(text, "deep.json", "scene file is ");
         ADD_FAILURE() << "depth " << depth << " accepted";
       } catch (const Error& e) {
         EXPECT_EQ(e.exit_code(), 3);
         // The byte where the 65th level opens.
-        const std::size_t at = text[0] == '[' ? kMaxJsonDepth : 5 * kMaxJsonDepth;
+        const auto at = static_cast<std::size_t>(text[0] == '[' ? kMaxJsonDepth : 5 * kMaxJsonDepth);
         EXPECT_EQ(e.where(), "deep.json: byte " + std::to_string(at));
         EXPECT_NE(std::string(e.what()).find("nested deeper than 64 levels"), std::string::npos)
             << e.what();
