@@ -59,10 +59,11 @@ int run(const MeasureArgs& a) {
   if (a.wait_warm && a.what != "temperature")
     throw Error::usage("--wait-warm",
                        "applies to 'measure temperature' only, not '" + a.what + "'");
-  // Every verb's flags are checked whatever it measures (temperature uses only some of them).
-  AcquisitionParams::params().validate(a.options.params);
   sim::SimOptions::params().validate(a.device.sim);
   auto dev = acquire::make_device(a.device);
+  // Every flag is checked whatever is measured (temperature uses only some of them), with the
+  // rules every verb shares (min below max range, the rig's limits).
+  validate(a.options.params, dev->rig());
   std::string text;
   nlohmann::json j;
   if (a.what == "temperature") {

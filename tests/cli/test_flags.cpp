@@ -6,10 +6,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/verbs.hpp"
@@ -111,6 +113,54 @@ TEST(Flags, EveryNumericFlagRefusesBadValuesNamingItselfAndItsRange) {
                                     : (std::isfinite(lo) ? lo : (std::isfinite(hi) ? hi : 0.0));
     const std::string ok = text(inside);
     EXPECT_EQ(validation_error(f, ok), "") << ok;
+  }
+}
+
+/// `helixscan ARGS` in-process with the verbs' bodies: the exit code, stderr captured.
+std::pair<int, std::string> run_verb(std::vector<std::string> args) {
+  helix::cli::VerbResult result;
+  CLI::App app("helixscan", "helixscan");
+  app.require_subcommand(1);
+  helix::cli::add_verbs(app, result);
+  args.insert(args.begin(), "helixscan");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  ::testing::internal::CaptureStderr();
+  int code = -1;
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+    code = result.exit_code;
+  } catch (const CLI::ParseError& e) {
+    code = 2;
+    std::fputs(e.what(), stderr);
+  }
+  return {code, ::testing::internal::GetCapturedStderr()};
+}
+
+// Issue 17: a value wrong only with the others was blamed on another flag (`--vertical-range 0`
+// as `--sampling-time`), and `measure temperature` checked none of its flags.
+TEST(Flags, CrossFlagRulesBlameTheFlagThatDecides) {
+  const std::string out = ::testing::TempDir() + "flags-blame.hxs";
+  struct Case {
+    std::vector<std::string> args;
+    std::string blamed;
+  };
+  for (const Case& c : std::vector<Case>{
+           {{"simulate", "--scene", "flat-board", "--vertical-range", "0", "-o", out},
+            "--vertical-range"},
+           {{"simulate", "--scene", "flat-board", "--mirror-speed", "0", "-o", out},
+            "--mirror-speed"},
+           {{"measure", "temperature", "--device", "sim:flat-board", "--min-range", "10",
+             "--max-range", "5"},
+            "--min-range"},
+           {{"measure", "temperature", "--device", "sim:flat-board", "--window", "0"}, "--window"},
+           {{"plan", "--scanner-speed", "460", "--mirror-speed", "90", "--vertical-range", "60",
+             "--range", "0"},
+            "--range"},
+       }) {
+    const auto [code, err] = run_verb(c.args);
+    EXPECT_EQ(code, 2) << c.args[0] << " " << c.blamed << ": " << err;
+    EXPECT_NE(err.find(c.blamed), std::string::npos) << err;
   }
 }
 
