@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/error.hpp"
@@ -19,7 +20,7 @@ void read_organized(const ScanInput& in, ProcessedScan& scan) {
   const auto t = std::chrono::steady_clock::now();
   scan.organized = io::read_organized_scan(in.path);
   scan.input = {in.path, io::to_string(io::detect_organized_format(in.path)), scan.organized.size(),
-                0, 0};
+                0, 0, std::nullopt};
   scan.read_times.emplace_back("read", ms_since(t));
 }
 
