@@ -44,7 +44,10 @@ std::vector<NumericFlag> numeric_flags() {
   std::vector<NumericFlag> out;
   for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) {
     for (const CLI::Option* opt : sub->get_options([](const CLI::Option*) { return true; })) {
-      if (opt->get_type_size() == 0 || opt->get_lnames().empty()) continue;  // flags, positionals
+      // Flags (no value) and positionals.
+      if (opt->get_expected_min() == 0 || opt->get_type_name().empty() || opt->get_lnames().empty())
+        continue;
+      if (opt == sub->get_help_ptr() || opt == sub->get_help_all_ptr()) continue;
       const std::string type = opt->get_type_name();
       if (is_text(type)) continue;
       out.push_back({sub->get_name(), "--" + opt->get_lnames().front(), type});
