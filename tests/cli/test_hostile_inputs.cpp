@@ -318,7 +318,7 @@ TEST(HostileInputs, MissingInputOrADirectoryIsExit3NamingThePathAndTheOsError) {
 TEST(HostileInputs, UnreadableFormatsSayEveryFormatThatIsRead) {
   const std::string dir = test::test_dir();
   const std::string junk = write(dir + "/junk.bin", std::string("\x01\x02 not a scan\n", 15));
-  for (const std::string& verb : {"process", "convert", "inspect"}) {
+  for (const std::string verb : {"process", "convert", "inspect"}) {
     const std::string out = verb == "inspect" ? "" : " -o " + dir + "/o.ply";
     const test::CliRun r = test::helixscan(verb + " " + junk + out);
     EXPECT_EQ(r.exit_code, 3) << verb << ": " << r.err;

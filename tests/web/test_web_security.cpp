@@ -192,8 +192,6 @@ TEST(WebSecurity, ExitStopsTheServer) {
   EXPECT_FALSE(after->Get("/api/info"));
 }
 
-}  // namespace
-}  // namespace helix::web
 
 // Issue 17: a page on another origin (another local port too) must not drive the server.
 TEST(WebSecurity, StateChangesFromAnotherOriginAre403) {
@@ -286,3 +284,6 @@ TEST(WebSecurity, DeeplyNestedJsonBodyIs400NamingTheDepth) {
   const std::string message = json_of(r)["error"]["message"];
   EXPECT_NE(message.find("nested deeper than 64"), std::string::npos) << message;
 }
+
+}  // namespace
+}  // namespace helix::web
