@@ -232,7 +232,9 @@ TEST(WebSecurity, NonJsonBodiesAre415WhateverTheirSize) {
     // A form body over httplib's own 8 KiB form limit is refused for its type, not its size (the
     // client may see the connection close while it still sends the unread body).
     r = c->Post("/api/exit", std::string(20000, 'a'), type);
-    if (r) EXPECT_EQ(r->status, 415) << type;
+    if (r) {
+      EXPECT_EQ(r->status, 415) << type;
+    }
   }
   EXPECT_EQ(c->Get("/api/info")->status, 200);
   // application/json with a charset is JSON.
@@ -271,7 +273,9 @@ TEST(WebSecurity, ChunkedBodiesAreRefusedBeforeTheyAreRead) {
         return true;
       },
       "application/json");
-  if (big) EXPECT_EQ(big->status, 411);
+  if (big) {
+    EXPECT_EQ(big->status, 411);
+  }
   EXPECT_EQ(s.client()->Get("/api/info")->status, 200);
 }
 
