@@ -286,7 +286,7 @@ TEST(HostileInputs, DeeplyNestedJsonEveryWhereIsRefusedNamingTheDepth) {
              {{"process", recording, "--rig", f, "-o", dir + "/o"}, 3},
              {{"process", recording, "--pipeline", f, "-o", dir + "/o"}, 2},
          }) {
-      SCOPED_TRACE(c.args[0] + " " + c.args[1] + " " + c.args[2]);
+      SCOPED_TRACE(c.args[0] + " " + c.args[1]);
       const Outcome o = run_limited(c.args, dir + "/err.txt");
       EXPECT_EQ(o.signal, 0);
       EXPECT_EQ(o.exit_code, c.exit_code) << o.err;
