@@ -1,9 +1,13 @@
 #include "app/scan_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
 #include "app/pipeline_report.hpp"
+#include "core/error.hpp"
 #include "io/format_detect.hpp"
 #include "io/sensors/organized_scan.hpp"
 #include "io/raw_scan.hpp"
@@ -16,7 +20,7 @@ void read_organized(const ScanInput& in, ProcessedScan& scan) {
   const auto t = std::chrono::steady_clock::now();
   scan.organized = io::read_organized_scan(in.path);
   scan.input = {in.path, io::to_string(io::detect_organized_format(in.path)), scan.organized.size(),
-                0, 0};
+                0, 0, std::nullopt};
   scan.read_times.emplace_back("read", ms_since(t));
 }
 
@@ -36,8 +40,33 @@ void read_raw(const ScanInput& in, const process::PreprocessOptions& options, Pr
   // coordinates exist and never makes those channels (bench_process, peak memory).
   scan.pre = process::preprocess_points(std::move(raw.samples), raw.rig, options);
   scan.read_times.emplace_back("preprocess", ms_since(t));
-  scan.input = {raw.path, io::raw_format_name(raw.format), samples, raw.gaps, raw.lost_samples};
+  scan.input = {raw.path,    io::raw_format_name(raw.format), samples, raw.gaps, raw.lost_samples,
+                raw.recovery};
   scan.rig = raw.rig;
+}
+
+/// A scan with no point is refused, exit 3 naming the file (docs/errors.md): a recording cut
+/// inside its first chunk, one of zero chunks or of only invalid samples, an empty point cloud.
+/// The stages have nothing to work on, and empty outputs would look like a scan of nothing.
+void require_usable(const ProcessedScan& scan) {
+  if (scan.pre) {
+    const PreprocessResult& p = *scan.pre;
+    if (p.points > 0) return;
+    std::string why = std::to_string(p.input_samples) + " samples read";
+    if (p.input_samples > 0)
+      why += ": " + std::to_string(p.unplaced_samples) + " unplaced (" +
+             std::to_string(p.damaged_samples) + " of them damaged), " +
+             std::to_string(p.no_range_samples) + " without a range";
+    if (scan.input.recovery && !scan.input.recovery->intact())
+      why += "; the recording is damaged or cut short (helixscan inspect tells what it holds)";
+    throw Error::input(scan.input.path, "no usable sample, no point to process (" + why + ")");
+  }
+  const auto valid = scan.organized.has(channel::kValid)
+                         ? scan.organized.find<std::uint8_t>(channel::kValid)
+                         : std::span<const std::uint8_t>();
+  if (std::none_of(valid.begin(), valid.end(), [](std::uint8_t v) { return v != 0; }))
+    throw Error::input(scan.input.path, "no valid point to process (" +
+                                            std::to_string(scan.organized.size()) + " cells)");
 }
 
 }  // namespace
@@ -53,6 +82,7 @@ ProcessedScan process_scan(const ScanInput& in, const process::PipelineOptions& 
     read_organized(in, scan);
   else
     read_raw(in, options.preprocess, scan, progress);
+  require_usable(scan);
   if (progress) progress(2);
   std::uint64_t done = 2;
   scan.options = options;

@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
@@ -31,26 +33,47 @@ void add_param_flags(CLI::App& app, const std::vector<BoundParam>& params, const
               auto* opt = app.add_flag("--" + s.flag, *value, help);
               if (!group.empty()) opt->group(group);
             }
-          } else {
-            const std::string range = s.kind == ParamKind::choice || s.kind == ParamKind::text
-                                          ? ""
-                                          : ", " + describe_range(s);
-            std::string def;
-            if constexpr (std::is_same_v<V, std::string>)
-              def = *value;
-            else if constexpr (std::is_same_v<V, double>)
-              def = help_number(*value);
-            else
-              def = std::to_string(*value);
+          } else if constexpr (std::is_same_v<V, std::string>) {
+            const std::string range =
+                s.kind == ParamKind::choice || s.kind == ParamKind::text ? ""
+                                                                         : ", " + describe_range(s);
             auto* opt =
-                app.add_option("--" + s.flag, *value, help + " (default " + def + range + ")");
+                app.add_option("--" + s.flag, *value, help + " (default " + *value + range + ")");
             if (!s.unit.empty()) opt->type_name(s.unit);
             if (s.kind == ParamKind::choice) opt->check(CLI::IsMember(s.choices));
+            if (!group.empty()) opt->group(group);
+          } else {
+            auto* opt = add_number_flag(app, *value, s, help);
             if (!group.empty()) opt->group(group);
           }
         },
         p.value);
   }
+}
+
+double read_number_flag(const std::string& text, const ParamSpec& spec) {
+  const std::string flag = "--" + spec.flag;
+  auto refuse = [&](const std::string& why) -> double {
+    throw CLI::ValidationError(flag, why + "; expected " + describe_range(spec));
+  };
+  if (text.empty()) return refuse("an empty value is not a number");
+  const char* first = text.data();
+  const char* last = first + text.size();
+  double v = 0;
+  if (spec.kind == ParamKind::integer) {
+    long long i = 0;
+    const auto [end, ec] = std::from_chars(first, last, i);
+    if (ec == std::errc::result_out_of_range) return refuse("'" + text + "' is out of range");
+    if (ec != std::errc() || end != last) return refuse("'" + text + "' is not an integer");
+    v = static_cast<double>(i);
+  } else {
+    const auto [end, ec] = std::from_chars(first, last, v);
+    if (ec == std::errc::result_out_of_range) return refuse("'" + text + "' is out of range");
+    if (ec != std::errc() || end != last) return refuse("'" + text + "' is not a number");
+    if (!std::isfinite(v)) return refuse("'" + text + "' is not a finite number");
+  }
+  if (!in_range(spec, v)) return refuse(text + " is out of range");
+  return v;
 }
 
 int run_verb(const std::string& verb, const std::function<int()>& body) {

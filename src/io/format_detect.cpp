@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/file_util.hpp"
 #include "io/hxs/hxs_format.hpp"
 #include "io/sensors/organized_scan.hpp"
 
@@ -106,12 +107,19 @@ FileFormat detect_format_bytes(std::span<const std::byte> head) {
   return FileFormat::unknown;
 }
 
+std::string unreadable_format_reason(const std::string&) {
+  return "unrecognised format: helixscan reads .hxs recordings and the thesis' acquisition text "
+         "(raw helix scans), PLY point clouds, and the real-sensor scans 3DTK .3d, PCD, Ouster "
+         "libpcap capture (with its .json) and SICK scan CSV, recognised by content";
+}
+
 FileFormat detect_format(const std::string& path) {
+  require_readable_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error::input(path, std::string("cannot open: ") + std::strerror(errno));
   std::vector<char> head(kDetectBytes);
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  if (in.bad()) throw Error::input(path, "read failed");
+  if (in.bad()) throw Error::input(path, std::string("read failed: ") + std::strerror(errno));
   head.resize(static_cast<std::size_t>(in.gcount()));
   return detect_format_bytes(std::as_bytes(std::span(head)));
 }

@@ -28,7 +28,9 @@ RawScan load_raw_scan(const std::string& path, const std::optional<RigProfile>& 
       scan.has_temperature = true;  // the recorder stores every HSIF field
       scan.gaps = rec.gaps.size();
       scan.lost_samples = rec.lost_samples();
-      scan.unrecovered_samples = rec.recovery.missing_samples;
+      scan.unrecovered_samples =
+          rec.recovery.missing_samples + rec.recovery.cut_chunk_samples.value_or(0);
+      scan.recovery = std::move(rec.recovery);
       return scan;
     }
     case FileFormat::thesis_text: {
@@ -48,8 +50,7 @@ RawScan load_raw_scan(const std::string& path, const std::optional<RigProfile>& 
                                    "recording or the thesis' acquisition text");
     case FileFormat::unknown: break;
   }
-  throw Error::input(path, "unrecognised format: expected a .hxs recording or the thesis' "
-                           "acquisition text (range_mm RawE1 E2_deg amplitude [temperature_c])");
+  throw Error::input(path, unreadable_format_reason(path));
 }
 
 }  // namespace helix::io
