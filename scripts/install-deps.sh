@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libnanoflann-dev libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
-  zlib1g-dev liblzf-dev
+  zlib1g-dev liblzf-dev libpcap-dev libssl-dev
   libcpp-httplib-dev
   chromium
 )

@@ -67,7 +67,7 @@ void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
                    "rig profile of a raw helix scan: ar4000-helical or a JSON file (default: the "
                    "recording's, or ar4000-helical for text)");
   cmd.add_option("--format", r.points_format, "point cloud format of points.<format>")
-      ->check(CLI::IsMember({"ply", "obj", "pcd", "xyz", "csv"}))
+      ->check(CLI::IsMember({"ply", "obj", "pcd", "xyz", "csv", "las"}))
       ->capture_default_str();
   cmd.add_flag("--ascii", r.ascii, "write PLY/PCD as text instead of binary");
   cmd.add_flag_callback(
@@ -130,7 +130,7 @@ nlohmann::ordered_json run_processing(const ProcessRequest& args) {
   const PipelineOptions options = resolve_pipeline(args);
   ProgressBar progress("process", process::processing_steps(options) + 1);  // + writing
   const process::ProcessedScan scan = process::process_scan(
-      {args.input, args.rig}, options, [&](std::uint64_t done) { progress.update(done); });
+      {args.input, args.rig, /*organized_ok=*/true, args.ouster}, options, [&](std::uint64_t done) { progress.update(done); });
 
   const std::filesystem::path dir(create_output_dir(args.output_dir));
   nlohmann::ordered_json outputs;

@@ -1,4 +1,4 @@
-/// `helixscan convert FILE -o FILE.{ply,obj,pcd,xyz,csv,txt,hxs}`: between the formats helixscan
+/// `helixscan convert FILE -o FILE.{ply,obj,pcd,xyz,csv,las,txt,hxs}`: between the formats helixscan
 /// reads and writes (SPEC §7, §8). A raw scan becomes points through preprocessing (3.3.1); a
 /// real-sensor organized scan is already points.
 
@@ -9,6 +9,7 @@
 
 #include "cli/common.hpp"
 #include "cli/verbs.hpp"
+#include "io/cloud/las_writer.hpp"
 #include "io/cloud_writer.hpp"
 #include "io/file_util.hpp"
 #include "io/format_detect.hpp"
@@ -33,6 +34,7 @@ struct ConvertArgs {
   bool preprocessed = false;
   bool ascii = false;
   bool mesh = false;
+  io::OusterReadOptions ouster;  ///< --frame
 };
 
 bool is_cloud_extension(const std::string& ext) {
@@ -67,7 +69,7 @@ int convert_to_mesh(const ConvertArgs& args, const std::string& ext, io::FileFor
     throw Error::usage(args.input, "--mesh triangulates a scan's grid; a PLY has none");
   Grid grid;
   if (in_format == io::FileFormat::organized) {
-    grid = io::read_organized_scan(args.input);
+    grid = io::read_organized_scan(args.input, args.ouster);
   } else {
     io::RawScan scan = io::load_raw_scan(args.input, rig);
     // As `helixscan process` runs it: the stages read only the points' channels.
@@ -91,6 +93,10 @@ int run_convert(const ConvertArgs& args) {
   if (args.preprocessed && ext != "txt")
     throw Error::usage("--preprocessed", "only applies to a .txt output");
   if (args.mesh) return convert_to_mesh(args, ext, in_format, rig);
+  // LAS is written from a scan's grid (its returns, times and channels), not from a PLY.
+  if (ext == "las" && in_format == io::FileFormat::ply)
+    throw Error::usage(args.output, "a LAS file is written from a scan; a PLY converts to .ply, "
+                                    ".obj, .pcd, .xyz or .csv");
 
   if (in_format == io::FileFormat::ply) {
     if (!is_cloud_extension(ext))
@@ -105,28 +111,37 @@ int run_convert(const ConvertArgs& args) {
 
   if (in_format == io::FileFormat::organized) {
     // A real-sensor scan is already Cartesian: its valid cells are the points, in grid order.
-    if (!is_cloud_extension(ext))
+    if (!is_cloud_extension(ext) && ext != "las")
       throw Error::usage(args.output,
-                         "a real-sensor scan converts to .ply, .obj, .pcd, .xyz or "
-                         ".csv, not ." +
+                         "a real-sensor scan converts to .ply, .obj, .pcd, .xyz, .csv or "
+                         ".las, not ." +
                              ext);
-    const Grid grid = io::read_organized_scan(args.input);
-    const io::PointCloud cloud = io::cloud_from_grid(grid);
-    io::write_cloud(args.output, cloud, {args.ascii});
+    const Grid grid = io::read_organized_scan(args.input, args.ouster);
+    std::size_t points = 0;
+    if (ext == "las") {
+      io::write_las(args.output, grid);
+      for (const std::uint8_t v : grid.get<std::uint8_t>(channel::kValid)) points += v != 0;
+    } else {
+      const io::PointCloud cloud = io::cloud_from_grid(grid);
+      io::write_cloud(args.output, cloud, {args.ascii});
+      points = cloud.size();
+    }
     fmt::print("{} → {}: {} ({} × {} grid), {}\n", args.input, args.output,
                io::describe(io::detect_organized_format(args.input)), grid.rows(), grid.cols(),
-               describe(cloud.size(), "points"));
+               describe(points, "points"));
     return 0;
   }
 
   io::RawScan scan = io::load_raw_scan(args.input, rig);
-  if (is_cloud_extension(ext) || (ext == "txt" && args.preprocessed)) {
+  if (is_cloud_extension(ext) || ext == "las" || (ext == "txt" && args.preprocessed)) {
     // Only the points are written: the lean form (no beam angles, E2 or sample counts), which
     // frees the samples once they are summed into cells.
     const process::PreprocessResult pre =
         process::preprocess_points(std::move(scan.samples), scan.rig);
     if (ext == "txt")
       io::write_preprocessed_text(args.output, pre.grid);
+    else if (ext == "las")
+      io::write_las(args.output, pre.grid);
     else
       io::write_cloud(args.output, io::cloud_from_grid(pre.grid), {args.ascii});
     fmt::print("{} → {}: {} samples, {} tours, {}\n", args.input, args.output, pre.input_samples,
@@ -141,7 +156,7 @@ int run_convert(const ConvertArgs& args) {
     write_recording_from(scan, args.output);
   } else {
     throw Error::usage(args.output, "unknown output extension '." + ext +
-                                        "': expected .ply, .obj, .pcd, .xyz, .csv, .txt or .hxs");
+                                        "': expected .ply, .obj, .pcd, .xyz, .csv, .las, .txt or .hxs");
   }
   fmt::print("{} → {}: {}\n", args.input, args.output, describe(scan.samples.size(), "samples"));
   return 0;
@@ -154,9 +169,9 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
   CLI::App* sub = app.add_subcommand(
       "convert",
       "Convert between formats: a raw scan (.hxs, thesis text) to points (.ply .obj .pcd .xyz "
-      ".csv, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY or a "
+      ".csv .las, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY or a "
       "real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV) to the point "
-      "formats");
+      "formats (LAS 1.4 from a scan only)");
   sub->add_option("input", args->input, "file to convert (recognised by content)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -167,6 +182,7 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
                 "with a .txt output: the preprocessed text (order, x, y, z mm, amplitude) instead "
                 "of the acquisition text");
   sub->add_flag("--ascii", args->ascii, "write PLY/PCD as text instead of binary");
+  add_param_flags(*sub, args->ouster, io::OusterReadOptions::params(), "Ouster capture");
   sub->add_flag("--mesh", args->mesh,
                 "a scan to its mesh (.ply or .obj): processed with the default stages of "
                 "`helixscan process` (noise, segmentation, triangulation), faces written");

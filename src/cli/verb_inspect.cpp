@@ -27,6 +27,7 @@ namespace {
 struct InspectOptions {
   std::string file;
   bool json = false;
+  io::OusterReadOptions ouster;  ///< --frame
 };
 
 std::string count_or_unknown(const nlohmann::json& n) {
@@ -265,7 +266,7 @@ int inspect(const InspectOptions& o) {
   const io::FileFormat format = io::detect_format(o.file);
   if (format == io::FileFormat::organized) {
     const nlohmann::json summary = io::organized_summary(
-        io::read_organized_scan(o.file), io::detect_organized_format(o.file), o.file);
+        io::read_organized_scan(o.file, o.ouster), io::detect_organized_format(o.file), o.file);
     if (o.json)
       print_json(summary);
     else
@@ -310,6 +311,7 @@ void add_inspect_verb(CLI::App& app, VerbResult& result) {
                   "pcap (+ .json), PCD, SICK scan CSV (by content)")
       ->required();
   cmd->add_flag("--json", options->json, "print the description as JSON");
+  add_param_flags(*cmd, options->ouster, io::OusterReadOptions::params(), "Ouster capture");
   cmd->callback([&result, options] {
     result.exit_code = run_verb("inspect", [&] { return inspect(*options); });
   });

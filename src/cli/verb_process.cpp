@@ -27,6 +27,7 @@ void add_process_verb(CLI::App& app, VerbResult& result) {
       ->required();
   sub->add_flag("--json", *json, "print the report as JSON on stdout");
   add_processing_flags(*sub, *args);
+  add_param_flags(*sub, args->ouster, io::OusterReadOptions::params(), "Ouster capture");
   sub->callback([args, json, sub, &result] {
     result.exit_code = run_verb("process", [&] {
       note_given_flags(*sub, *args);

@@ -21,11 +21,13 @@ helix_library(io
     pcd_writer.cpp
     xyz_writer.cpp
     cloud_writer.cpp
+    cloud/las_writer.cpp
     # real-sensor organized scans (docs/formats.md "Real-sensor scans read by helixscan")
     uos3d_reader.cpp
     pcap_reader.cpp
     ouster_metadata.cpp
     ouster_reader.cpp
+    sensors/ouster_profile.cpp
     pcd_header.cpp
     pcd_reader.cpp
     pcd_grid.cpp
@@ -33,7 +35,7 @@ helix_library(io
     organized_scan.cpp
     organized_summary.cpp
   PUBLIC_DEPS helix_core
-  PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf TBB::tbb
+  PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf TBB::tbb PkgConfig::PCAP
 )
 # Unity batches: the readers and writers parse the same std, core and JSON headers; a batch parses
 # them once. A file stays apart when a helper of its anonymous namespace has the name and

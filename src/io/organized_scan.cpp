@@ -103,7 +103,7 @@ std::string ouster_metadata_path(const std::string& pcap_path) {
   return std::filesystem::path(pcap_path).replace_extension(".json").string();
 }
 
-Grid read_organized_scan(const std::string& path) {
+Grid read_organized_scan(const std::string& path, const OusterReadOptions& ouster) {
   switch (detect_organized_format(path)) {
     case OrganizedFormat::uos3d:
       // The scanner's own frame: every stage measures along beams from the origin (the .pose is
@@ -114,7 +114,7 @@ Grid read_organized_scan(const std::string& path) {
       if (!std::filesystem::exists(json))
         throw Error::input(
             path, "an Ouster capture needs its sensor metadata beside it: " + json + " is missing");
-      return read_ouster_pcap(path, read_ouster_metadata(json)).grid;
+      return read_ouster_pcap(path, read_ouster_metadata(json), ouster).grid;
     }
     case OrganizedFormat::pcd: {
       const PcdCloud cloud = read_pcd(path);

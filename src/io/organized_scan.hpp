@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/grid.hpp"
+#include "io/ouster_reader.hpp"
 
 namespace helix::io {
 
@@ -26,10 +27,10 @@ const char* describe(OrganizedFormat format);
 /// The metadata an Ouster capture needs: the capture's path with its extension replaced by .json.
 std::string ouster_metadata_path(const std::string& pcap_path);
 
-/// Reads the scan with each reader's defaults (the Ouster capture's first frame, the PCD's
-/// frame by organization; a 3DTK scan in the scanner's frame, its .pose not applied). Throws
+/// Reads the scan with each reader's defaults (the Ouster capture's frame of `ouster`, the first
+/// unless told; the PCD's frame by organization; a 3DTK scan in the scanner's frame, its .pose not applied). Throws
 /// Error::input for a file of no such format (naming what is read), a capture without its metadata
 /// JSON, and whatever the reader finds malformed.
-Grid read_organized_scan(const std::string& path);
+Grid read_organized_scan(const std::string& path, const OusterReadOptions& ouster = {});
 
 }  // namespace helix::io

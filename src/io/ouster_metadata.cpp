@@ -1,4 +1,4 @@
-// Ouster sensor metadata JSON → OusterMetadata (the legacy / FW 2.x flat layout).
+// Ouster sensor metadata JSON → OusterMetadata (the FW 2.x flat layout, every UDP lidar profile).
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -55,7 +55,7 @@ std::vector<double> numbers(const json& obj, const char* key, std::size_t n,
 }  // namespace
 
 std::size_t OusterMetadata::packet_bytes() const {
-  return columns_per_packet * (16 + 12 * pixels_per_column + 4);
+  return ouster_layout(profile).packet_bytes(pixels_per_column, columns_per_packet);
 }
 
 OusterMetadata parse_ouster_metadata(std::string_view text, const std::string& name) {
@@ -68,6 +68,17 @@ OusterMetadata parse_ouster_metadata(std::string_view text, const std::string& n
   m.columns_per_frame = count(format, "columns_per_frame", kMaxColumns, name, "data_format.");
   m.columns_per_packet =
       count(format, "columns_per_packet", kMaxColumnsPerPacket, name, "data_format.");
+  // Metadata of firmware before 2.2 has no profile: its packets are the legacy ones.
+  if (format.contains("udp_profile_lidar")) {
+    const json& p = format.at("udp_profile_lidar");
+    const std::string profile = p.is_string() ? p.get<std::string>() : p.dump();
+    const OusterLayout* layout = find_ouster_layout(profile);
+    if (!layout)
+      throw Error::input(name, "data_format.udp_profile_lidar '" + profile +
+                                   "' is not an Ouster lidar profile helixscan reads (" +
+                                   ouster_profile_names() + ")");
+    m.profile = layout->profile;
+  }
   const json& shifts = member(format, "pixel_shift_by_row", name, "data_format.");
   if (!shifts.is_array() || shifts.size() != m.pixels_per_column)
     throw Error::input(name, "metadata key 'data_format.pixel_shift_by_row' must be a list of " +

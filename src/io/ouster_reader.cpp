@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/sensor_channels.hpp"
 #include "io/byte_order.hpp"
 #include "io/file_util.hpp"
 #include "io/sensor_frames.hpp"
@@ -21,11 +22,6 @@ const ParamTable<OusterReadOptions>& OusterReadOptions::params() {
 }
 
 namespace {
-
-constexpr std::size_t kColumnHeader = 16;  // <QHHI> timestamp, measurement id, frame id, encoder
-constexpr std::size_t kPixel = 12;         // <IHHH> + 2 pad: range, reflectivity, signal, near-IR
-constexpr std::uint32_t kRangeMask = 0x000fffff;
-constexpr std::uint32_t kColumnValid = 0xffffffff;
 
 // Per staggered pixel (row u, measurement id m): the point is range_mm · dir + offset, already in
 // helixscan's frame and in metres per mm — the SDK's XYZ lookup table (make_xyz_lut), built once
@@ -77,8 +73,9 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
   if (w == 0 || h == 0 || meta.columns_per_packet == 0 || meta.pixel_shift_by_row.size() != h ||
       meta.beam_altitude_deg.size() != h || meta.beam_azimuth_deg.size() != h)
     throw Error::usage("ouster reader", "metadata is incomplete (use parse_ouster_metadata)");
+  const OusterLayout& layout = ouster_layout(meta.profile);
   const Lut lut = make_lut(meta);
-  const std::size_t block_bytes = kColumnHeader + kPixel * h + 4;
+  const std::size_t block_bytes = layout.column_bytes(h);
 
   OusterFrame frame;
   frame.grid = Grid(h, w, /*helix=*/false);
@@ -92,6 +89,16 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
   auto valid = g.add<std::uint8_t>(channel::kValid, 0);
   auto q1 = g.add<double>(channel::kQ1Rad, 0.0);
   auto q2 = g.add<double>(channel::kQ2Rad, 0.0);
+  auto time = g.add<double>(channel::kTimeS, 0.0);
+  std::span<double> range2, x2, y2, z2;
+  std::span<float> amplitude2;
+  if (layout.dual()) {
+    range2 = g.add<double>(channel::kRange2M, 0.0);
+    x2 = g.add<double>(channel::kX2M, 0.0);
+    y2 = g.add<double>(channel::kY2M, 0.0);
+    z2 = g.add<double>(channel::kZ2M, 0.0);
+    amplitude2 = g.add<float>(channel::kAmplitude2, 0.0f);
+  }
   // Destagger (the SDK's destagger()): pixel (u, m) goes to column (m + shift[u]) mod w, so that
   // a column holds one direction. The beam angles are known for every cell, lit or not.
   auto cell_of = [&](std::size_t u, std::size_t m) {
@@ -109,15 +116,54 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
     }
   }
 
+  // The undestaggered fields, as the SDK's LidarScan holds them.
+  OusterRawFrame& raw = frame.raw;
+  raw.timestamp_ns.assign(w, 0);
+  raw.measurement_id.assign(w, 0);
+  raw.status.assign(w, 0);
+  struct RawSource {
+    const OusterField* field;
+    std::vector<std::uint32_t>* values;
+  };
+  std::vector<RawSource> sources;
+  auto raw_field = [&](const char* field_name, const OusterField& f, std::size_t sdk_bytes) {
+    if (!f.present()) return;
+    raw.fields.push_back({field_name, sdk_bytes, std::vector<std::uint32_t>(w * h, 0)});
+  };
+  raw_field("RANGE", layout.range_mm, 4);
+  raw_field("REFLECTIVITY", layout.reflectivity, layout.sdk_reflectivity_bytes);
+  raw_field("SIGNAL", layout.signal, 2);
+  raw_field("NEAR_IR", layout.near_ir, 2);
+  raw_field("RANGE2", layout.range2_mm, 4);
+  raw_field("REFLECTIVITY2", layout.reflectivity2, 1);
+  raw_field("SIGNAL2", layout.signal2, 2);
+  {
+    std::size_t i = 0;
+    for (const OusterField* f : {&layout.range_mm, &layout.reflectivity, &layout.signal,
+                                 &layout.near_ir, &layout.range2_mm, &layout.reflectivity2,
+                                 &layout.signal2})
+      if (f->present()) sources.push_back({f, &raw.fields[i++].values});
+  }
+
+  // Where a return lands: the range along the beam of staggered pixel s, in our frame.
+  auto point = [&](std::size_t s, std::uint32_t range_mm) {
+    const double r = static_cast<double>(range_mm);
+    return frames::Vec3{r * lut.dir[s][0] + lut.offset[s][0], r * lut.dir[s][1] + lut.offset[s][1],
+                        r * lut.dir[s][2] + lut.offset[s][2]};
+  };
+  // FW 2.x reports calibrated reflectivity 0..255 (legacy in a 16-bit field: older firmware's
+  // uncalibrated counts are clamped).
+  auto reflectivity = [](std::uint32_t v) { return static_cast<float>(std::min<std::uint32_t>(v, 255)); };
+
   long frames_seen = -1;
-  std::uint16_t current = 0;
+  std::uint32_t current = 0;
   frame.pcap = read_pcap_udp(pcap, name, [&](const UdpDatagram& dg) {
     if (dg.payload.size() != meta.packet_bytes()) {
       ++frame.other_datagrams;
       return true;
     }
     const unsigned char* p = dg.payload.data();
-    const std::uint16_t fid = le::get_u16(p + 10);
+    const std::uint32_t fid = layout.frame_id(p);
     if (frames_seen < 0 || fid != current) {
       if (frames_seen == options.frame_index) return false;  // the frame asked for is complete
       ++frames_seen;
@@ -126,30 +172,52 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
     if (frames_seen != options.frame_index) return true;
     ++frame.packets;
     for (std::size_t b = 0; b < meta.columns_per_packet; ++b) {
-      const unsigned char* col = p + b * block_bytes;
+      const std::size_t col_at = layout.packet_header_bytes() + b * block_bytes;
+      const unsigned char* col = p + col_at;
       const std::uint16_t mid = le::get_u16(col + 8);
       if (mid >= w)
         throw Error::input(
-            name + ": byte " + std::to_string(dg.payload_offset + b * block_bytes + 8),
+            name + ": byte " + std::to_string(dg.payload_offset + col_at + 8),
             "measurement id " + std::to_string(mid) + " outside 0.." + std::to_string(w - 1) +
                 " (columns_per_frame of the metadata)");
-      if (le::get_u16(col + 10) != current) continue;  // a column of another frame
-      if (le::get_u32(col + block_bytes - 4) != kColumnValid) continue;  // column not measured
+      // Legacy columns carry their own frame id: one of another frame is skipped.
+      if (layout.legacy() && le::get_u16(col + 10) != current) continue;
+      const std::uint32_t status = layout.column_status(col, h);
+      const std::uint64_t stamp_ns = le::get_u64(col);
+      raw.timestamp_ns[mid] = stamp_ns;
+      raw.measurement_id[mid] = mid;
+      raw.status[mid] = status;
+      const unsigned char* pixels = col + layout.column_header_bytes();
+      for (const RawSource& src : sources)
+        for (std::size_t u = 0; u < h; ++u)
+          (*src.values)[u * w + mid] = src.field->read(pixels + u * layout.pixel_bytes);
+      if (!layout.column_valid(status)) continue;  // column not measured
       ++frame.columns;
+      const double stamp_s = static_cast<double>(stamp_ns) * 1e-9;
       for (std::size_t u = 0; u < h; ++u) {
-        const unsigned char* px = col + kColumnHeader + u * kPixel;
-        const std::uint32_t range_mm = le::get_u32(px) & kRangeMask;
+        const unsigned char* px = pixels + u * layout.pixel_bytes;
         const std::size_t k = cell_of(u, mid);
-        if (range_mm == 0) continue;  // no return
         const std::size_t s = u * w + mid;
-        const double r = static_cast<double>(range_mm);
-        range[k] = r * 1e-3;
-        x[k] = r * lut.dir[s][0] + lut.offset[s][0];
-        y[k] = r * lut.dir[s][1] + lut.offset[s][1];
-        z[k] = r * lut.dir[s][2] + lut.offset[s][2];
-        // FW 2.x reports calibrated reflectivity 0..255 in this 16-bit field; older firmware's
-        // uncalibrated counts are clamped.
-        amplitude[k] = static_cast<float>(std::min<std::uint16_t>(le::get_u16(px + 4), 255));
+        time[k] = stamp_s;
+        if (layout.dual()) {
+          const std::uint32_t r2 = layout.range2_mm.read(px);
+          if (r2 != 0) {
+            const frames::Vec3 q = point(s, r2);
+            range2[k] = static_cast<double>(r2) * 1e-3;
+            x2[k] = q[0];
+            y2[k] = q[1];
+            z2[k] = q[2];
+            amplitude2[k] = reflectivity(layout.reflectivity2.read(px));
+          }
+        }
+        const std::uint32_t range_mm = layout.range_mm.read(px);
+        if (range_mm == 0) continue;  // no return
+        const frames::Vec3 q = point(s, range_mm);
+        range[k] = static_cast<double>(range_mm) * 1e-3;
+        x[k] = q[0];
+        y[k] = q[1];
+        z[k] = q[2];
+        amplitude[k] = reflectivity(layout.reflectivity.read(px));
         valid[k] = 1;
       }
     }
@@ -157,7 +225,8 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
   });
   if (frames_seen < 0)
     throw Error::input(name, "no UDP payload of " + std::to_string(meta.packet_bytes()) +
-                                 " bytes (the legacy lidar packet of this metadata) in " +
+                                 " bytes (the " + std::string(layout.name) +
+                                 " lidar packet of this metadata) in " +
                                  std::to_string(frame.pcap.datagrams) + " datagrams");
   if (frames_seen < options.frame_index)
     throw Error::input(name, "the capture holds " + std::to_string(frames_seen + 1) +

@@ -1,6 +1,6 @@
 #pragma once
-/// One frame of an Ouster lidar (legacy UDP packet layout, as recorded in a libpcap file) into an
-/// organized, non-helix Grid: one row per beam, one column per azimuth step, destaggered so that
+/// One frame of an Ouster lidar (any UDP lidar profile of io/sensors/ouster_profile.hpp, as
+/// recorded in a libpcap or pcapng file) into an organized, non-helix Grid: one row per beam, one column per azimuth step, destaggered so that
 /// a column is one direction; geometry from the sensor's metadata JSON as the Ouster SDK computes
 /// it.
 
@@ -15,6 +15,7 @@
 #include "core/grid.hpp"
 #include "core/params.hpp"
 #include "io/pcap_reader.hpp"
+#include "io/sensors/ouster_profile.hpp"
 
 namespace helix::io {
 
@@ -29,12 +30,15 @@ struct OusterMetadata {
   std::size_t pixels_per_column = 0;
   double lidar_origin_to_beam_origin_mm = 0.0;
   std::array<double, 16> lidar_to_sensor_transform{};  ///< row-major 4×4, translation in mm
+  /// data_format.udp_profile_lidar; LEGACY when the metadata has none (firmware before 2.2).
+  OusterProfile profile = OusterProfile::legacy;
 
-  /// Bytes of one legacy lidar packet: columns_per_packet × (16 + 12·pixels + 4).
+  /// Bytes of one lidar packet of the profile (legacy: columns_per_packet × (16 + 12·pixels + 4)).
   std::size_t packet_bytes() const;
 };
 
-/// Throws Error::input naming the file and the key that is missing or out of range.
+/// Throws Error::input naming the file and the key that is missing or out of range, or the
+/// udp_profile_lidar that is not one of ouster_profile_names().
 OusterMetadata parse_ouster_metadata(std::string_view json, const std::string& name);
 OusterMetadata read_ouster_metadata(const std::string& path);
 
@@ -44,19 +48,37 @@ struct OusterReadOptions {
   static const ParamTable<OusterReadOptions>& params();
 };
 
+/// The frame's fields as the packets carry them, before destaggering (row-major pixels × columns,
+/// by measurement id), named and decoded as the Ouster SDK's LidarScan holds them: what its
+/// digests hash. 0 where a column was not received.
+struct OusterRawField {
+  std::string name;        ///< RANGE (mm), REFLECTIVITY, SIGNAL, NEAR_IR, RANGE2, …
+  std::size_t sdk_bytes;   ///< the SDK's element size of the field (RANGE 4, NEAR_IR 2, …)
+  std::vector<std::uint32_t> values;
+};
+struct OusterRawFrame {
+  std::vector<std::uint64_t> timestamp_ns;    ///< per measurement id
+  std::vector<std::uint16_t> measurement_id;  ///< per column slot
+  std::vector<std::uint32_t> status;          ///< per measurement id (legacy: the footer word)
+  std::vector<OusterRawField> fields;
+};
+
 /// A frame and what building it met.
 struct OusterFrame {
   Grid grid;
-  std::uint16_t frame_id = 0;       ///< the packets' frame id
+  std::uint32_t frame_id = 0;       ///< the packets' frame id
   std::size_t packets = 0;          ///< lidar packets of this frame
   std::size_t columns = 0;          ///< columns received with a valid status (of columns_per_frame)
   std::size_t other_datagrams = 0;  ///< UDP datagrams of another size (IMU, other sensors)
   PcapStats pcap;
+  OusterRawFrame raw;  ///< the decoded fields before destaggering
 };
 
 /// Channels: range_m (the sensor's range, 0 where no return), x_m, y_m, z_m (Ouster's sensor
 /// frame via frames::from_ouster_sensor), amplitude (calibrated reflectivity, 0..255), valid,
-/// q1_rad (azimuth of the beam in our frame), q2_rad (beam altitude); col_step_rad = 2π / columns.
+/// q1_rad (azimuth of the beam in our frame), q2_rad (beam altitude), time_s (the column's
+/// timestamp on the sensor's clock); a dual-return profile adds the second return as range2_m,
+/// x2_m, y2_m, z2_m, amplitude2 (range 0: none). col_step_rad = 2π / columns.
 /// Throws Error::input naming the file and byte offset for a malformed packet, a frame index
 /// past the capture's frames, or a capture without lidar packets of the metadata's size.
 OusterFrame read_ouster_pcap(const std::string& pcap_path, const OusterMetadata& meta,

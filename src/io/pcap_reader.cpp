@@ -1,7 +1,12 @@
 #include "io/pcap_reader.hpp"
 
+#include <pcap/pcap.h>
+
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <deque>
+#include <memory>
 #include <vector>
 
 #include "core/error.hpp"
@@ -13,9 +18,7 @@ namespace {
 
 constexpr std::uint32_t kMagicMicro = 0xa1b2c3d4;
 constexpr std::uint32_t kMagicNano = 0xa1b23c4d;
-constexpr std::size_t kGlobalHeader = 24;
-constexpr std::size_t kRecordHeader = 16;
-constexpr std::size_t kMaxRecord = 256 * 1024;
+constexpr std::uint32_t kPcapngSection = 0x0a0d0d0a;  // a pcapng file's first block type
 constexpr std::size_t kMaxPendingDatagrams = 64;  // fragments of more are dropped, oldest first
 
 // Link types (tcpdump.org/linktypes.html) whose network layer we can find.
@@ -90,61 +93,85 @@ std::span<const unsigned char> ipv4_of(std::uint32_t link, std::span<const unsig
 bool looks_like_pcap(std::span<const unsigned char> head) {
   if (head.size() < 4) return false;
   const std::uint32_t m = le::get_u32(head.data());
-  return m == kMagicMicro || m == kMagicNano || swap32(m) == kMagicMicro || swap32(m) == kMagicNano;
+  return m == kMagicMicro || m == kMagicNano || swap32(m) == kMagicMicro ||
+         swap32(m) == kMagicNano || m == kPcapngSection;
 }
 
 PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& name,
                         const std::function<bool(const UdpDatagram&)>& on_datagram) {
   auto where = [&](std::size_t offset) { return name + ": byte " + std::to_string(offset); };
-  if (file.size() < kGlobalHeader)
-    throw Error::input(where(0), "a libpcap file starts with a 24-byte header; the file has " +
-                                     std::to_string(file.size()) + " bytes");
-  const std::uint32_t raw_magic = le::get_u32(file.data());
-  const bool swapped = swap32(raw_magic) == kMagicMicro || swap32(raw_magic) == kMagicNano;
-  const std::uint32_t magic = swapped ? swap32(raw_magic) : raw_magic;
-  if (magic != kMagicMicro && magic != kMagicNano)
-    throw Error::input(where(0),
-                       "not a libpcap capture (magic a1b2c3d4 or a1b23c4d expected; "
-                       "pcapng files must be converted with editcap -F pcap)");
-  auto u32 = [&](std::size_t at) {
-    const std::uint32_t v = le::get_u32(&file[at]);
-    return swapped ? swap32(v) : v;
-  };
-  const std::uint32_t snaplen = u32(16);
-  const std::uint32_t link = u32(20) & 0x0fffffff;  // the upper bits carry FCS flags
+  if (file.empty()) throw Error::input(where(0), "empty file (expected a pcap or pcapng capture)");
+  // libpcap reads a FILE*: the bytes in memory become one (no copy), so that ftell gives the byte
+  // offsets the errors and payloads are named by.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> stream(
+      fmemopen(const_cast<unsigned char*>(file.data()), file.size(), "rb"), &std::fclose);
+  if (!stream) throw Error::input(name, "cannot open the capture in memory");
+  std::array<char, PCAP_ERRBUF_SIZE> err{};
+  std::unique_ptr<pcap_t, void (*)(pcap_t*)> pcap(
+      pcap_fopen_offline_with_tstamp_precision(stream.get(), PCAP_TSTAMP_PRECISION_NANO,
+                                               err.data()),
+      &pcap_close);
+  if (!pcap)
+    throw Error::input(where(0), std::string("not a capture libpcap reads (pcap or pcapng): ") +
+                                     err.data());
+  std::FILE* f = stream.release();  // pcap_close closes it now
+  const bool pcapng = le::get_u32(file.data()) == kPcapngSection;
+  const bool swapped = pcap_is_swapped(pcap.get()) != 0;
+  const auto link = static_cast<std::uint32_t>(pcap_datalink(pcap.get()));
   if (link != kLinkNull && link != kLinkEthernet && link != kLinkRaw && link != kLinkSll &&
       link != kLinkIpv4)
-    throw Error::input(where(20), "link type " + std::to_string(link) +
-                                      " is not supported (Ethernet, Linux cooked, raw IP, "
-                                      "loopback are)");
-  const std::size_t max_record = std::min<std::size_t>(
-      kMaxRecord, snaplen == 0 ? kMaxRecord : std::max<std::size_t>(snaplen, 65535));
+    throw Error::input(pcapng ? name : where(20), "link type " + std::to_string(link) +
+                                                      " is not supported (Ethernet, Linux cooked, "
+                                                      "raw IP, loopback are)");
+
+  // Where the packet data of the record that ends at `end` starts: a pcap record is its 16-byte
+  // header and the data; a pcapng block ends with its total length, and its data follows the
+  // enhanced (28-byte) or simple (12-byte) packet block's header.
+  auto data_offset = [&](std::size_t end, std::size_t caplen) -> std::size_t {
+    if (!pcapng) return end - caplen;
+    if (end < 4 || end > file.size()) return 0;
+    std::uint32_t total = le::get_u32(&file[end - 4]);
+    if (swapped) total = swap32(total);
+    if (total > end || total < 12) return 0;
+    const std::size_t start = end - total;
+    std::uint32_t type = le::get_u32(&file[start]);
+    if (swapped) type = swap32(type);
+    return start + (type == 3 ? 12 : 28);
+  };
 
   PcapStats stats;
   std::deque<Reassembly> pending;
-  std::size_t at = kGlobalHeader;
-  while (at < file.size()) {
-    if (file.size() - at < kRecordHeader) {
-      stats.truncated_bytes = file.size() - at;
-      break;
+  while (true) {
+    const long before = std::ftell(f);
+    const std::size_t at = before < 0 ? 0 : static_cast<std::size_t>(before);
+    pcap_pkthdr* hdr = nullptr;
+    const unsigned char* bytes = nullptr;
+    const int rc = pcap_next_ex(pcap.get(), &hdr, &bytes);
+    if (rc == PCAP_ERROR_BREAK) break;  // end of the file
+    if (rc != 1) {
+      const std::string why = pcap_geterr(pcap.get());
+      // The capture was killed mid-record: what it holds up to there is read.
+      if (why.find("truncated") != std::string::npos) {
+        stats.truncated_bytes = file.size() - std::min(at, file.size());
+        break;
+      }
+      throw Error::input(where(at), "record " + std::to_string(stats.records) +
+                                        " is malformed (libpcap: " + why + ")");
     }
-    const std::uint64_t sec = u32(at), frac = u32(at + 4);
-    const std::size_t incl = u32(at + 8);
-    if (incl > max_record)
-      throw Error::input(where(at + 8), "record " + std::to_string(stats.records) + " claims " +
-                                            std::to_string(incl) + " bytes, more than the " +
-                                            std::to_string(max_record) + " a record may hold");
-    if (file.size() - at - kRecordHeader < incl) {
-      stats.truncated_bytes = file.size() - at;
-      break;
-    }
-    const std::size_t body = at + kRecordHeader;
+    const long after = std::ftell(f);
     const std::size_t record = stats.records++;
-    at = body + incl;
-    const std::uint64_t time_ns =
-        sec * 1'000'000'000ull + (magic == kMagicNano ? frac : frac * 1000);
+    const std::size_t incl = hdr->caplen;
+    const std::size_t body =
+        data_offset(after < 0 ? 0 : static_cast<std::size_t>(after), incl);
+    const std::uint64_t time_ns = static_cast<std::uint64_t>(hdr->ts.tv_sec) * 1'000'000'000ull +
+                                  static_cast<std::uint64_t>(hdr->ts.tv_usec);
+    const std::span<const unsigned char> frame(bytes, incl);
+    // Offsets into `frame` become file offsets: body + (p − bytes).
+    auto file_offset = [&](const unsigned char* p) {
+      return body + static_cast<std::size_t>(p - bytes);
+    };
 
-    const std::span<const unsigned char> ip = ipv4_of(link, file.subspan(body, incl), swapped);
+    const std::span<const unsigned char> ip = ipv4_of(link, frame, swapped);
     const std::size_t ihl = ip.empty() ? 0 : std::size_t{ip[0] & 0x0fu} * 4;
     if (ihl < 20 || ip.size() < ihl || ip[9] != 17) {  // 17 = UDP
       ++stats.skipped;
@@ -156,13 +183,11 @@ PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& 
       continue;
     }
     const std::span<const unsigned char> data = ip.subspan(ihl, total_len - ihl);
-    const std::size_t data_offset = static_cast<std::size_t>(data.data() - file.data());
+    const std::size_t data_at = file_offset(data.data());
     const std::uint16_t flags_frag = be16(&ip[6]);
     const bool more = (flags_frag & 0x2000) != 0;
     const std::size_t frag_offset = std::size_t{flags_frag & 0x1fffu} * 8;
 
-    std::span<const unsigned char> udp = data;
-    std::size_t udp_offset = data_offset;
     if (more || frag_offset != 0) {
       // A fragment: collect it; the datagram is delivered when its last missing piece arrives.
       const std::uint32_t src = le::get_u32(&ip[12]), dst = le::get_u32(&ip[16]);
@@ -187,7 +212,7 @@ PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& 
       for (std::size_t b = frag_offset / 8; b < (frag_offset + data.size() + 7) / 8; ++b)
         it->blocks[b] = true;
       ++it->fragments;
-      if (frag_offset == 0) it->first_offset = data_offset;
+      if (frag_offset == 0) it->first_offset = data_at;
       if (!more) it->total = frag_offset + data.size();
       if (!it->complete()) continue;
       Reassembly done = std::move(*it);
@@ -205,13 +230,14 @@ PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& 
       if (!go) return stats;
       continue;
     }
+    const std::span<const unsigned char> udp = data;
     const std::size_t len = udp.size() >= 8 ? be16(&udp[4]) : 0;
     if (len < 8 || len > udp.size()) {
       ++stats.skipped;
       continue;
     }
     ++stats.datagrams;
-    if (!on_datagram({record, udp_offset + 8, time_ns, be16(&udp[0]), be16(&udp[2]),
+    if (!on_datagram({record, data_at + 8, time_ns, be16(&udp[0]), be16(&udp[2]),
                       udp.subspan(8, len - 8)}))
       return stats;
   }

@@ -1,8 +1,8 @@
 #pragma once
-/// The UDP datagrams of a classic libpcap capture file (not pcapng): global header, record
-/// headers, Ethernet / Linux-cooked / raw-IP / loopback link layers, IPv4 (fragments reassembled)
-/// and UDP. Hand-written rather than libpcap so that every error names its byte offset and the
-/// fuzzer instruments the whole path; libpcap would still leave the IP/UDP parsing to us.
+/// The UDP datagrams of a capture file, classic pcap or pcapng: Debian's libpcap reads the file's
+/// records (pcap_fopen_offline over the bytes in memory); the Ethernet / Linux-cooked / raw-IP /
+/// loopback link layers, IPv4 (fragments reassembled) and UDP are parsed here, with a bounds check
+/// on every header of every packet.
 
 #include <cstddef>
 #include <cstdint>
@@ -32,12 +32,14 @@ struct PcapStats {
 };
 
 /// Calls `on_datagram` for each UDP datagram in file order until it returns false. Throws
-/// Error::input naming "name: byte N" for a bad global header, an unsupported link type or a
-/// record longer than the snap length (or 256 KiB).
+/// Error::input naming "name: byte N" for a file libpcap does not open (with libpcap's reason),
+/// an unsupported link type, or a record libpcap rejects (longer than the snap length, say); a
+/// last record cut short is counted in truncated_bytes instead.
 PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& name,
                         const std::function<bool(const UdpDatagram&)>& on_datagram);
 
-/// True when the bytes start with a libpcap magic number (either byte order, µs or ns).
+/// True when the bytes start with a pcap magic number (either byte order, µs or ns) or a pcapng
+/// section header block.
 bool looks_like_pcap(std::span<const unsigned char> head);
 
 }  // namespace helix::io

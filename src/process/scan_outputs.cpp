@@ -2,11 +2,42 @@
 
 #include <tbb/parallel_for_each.h>
 
+#include <cmath>
+#include <numbers>
+
+#include "io/cloud/las_writer.hpp"
 #include "io/cloud_view.hpp"
 #include "io/cloud_writer.hpp"
 #include "io/ply_writer.hpp"
 
 namespace helix::process {
+
+namespace {
+
+// A plane this close to horizontal (its normal within 10° of up) can be the floor.
+const double kFloorCos = std::cos(10.0 * std::numbers::pi / 180.0);
+
+// LAS classes from the segmentation: every environment plane is "building" but the floor, the
+// lowest horizontal one below the sensor (its normal points up, towards the sensor; y is up).
+io::LasClasses las_classes(const std::optional<SegmentResult>& segmentation) {
+  io::LasClasses classes;
+  if (!segmentation) return classes;
+  double lowest_m = 0.0;
+  for (const ObjectInfo& o : segmentation->objects) {
+    if (!o.environment) continue;
+    classes.environment.push_back(o.id);
+    const Eigen::Vector3d& n = o.plane.normal;
+    if (n.y() < kFloorCos) continue;
+    const double height_m = o.plane.offset_m / n.y();  // y of the plane under the sensor
+    if (height_m < lowest_m) {
+      lowest_m = height_m;
+      classes.ground = o.id;
+    }
+  }
+  return classes;
+}
+
+}  // namespace
 
 std::vector<WrittenFile> write_geometry_files(
     const ProcessedScan& scan, const std::function<std::string(const std::string&)>& path_of,
@@ -19,8 +50,13 @@ std::vector<WrittenFile> write_geometry_files(
     writes.push_back([w = std::move(w), path] { w(path); });
     written.push_back({std::move(key), std::move(name), std::move(path)});
   };
-  file("points", "points." + points_format,
-       [&](const std::string& path) { io::write_cloud(path, io::CloudView(grid), {ascii}); });
+  if (points_format == "las")
+    file("points", "points.las", [&](const std::string& path) {
+      io::write_las(path, grid, {0.001, las_classes(scan.result.segmentation)});
+    });
+  else
+    file("points", "points." + points_format,
+         [&](const std::string& path) { io::write_cloud(path, io::CloudView(grid), {ascii}); });
   if (scan.result.mesh)
     file("mesh", "mesh.ply", [&](const std::string& path) {
       io::write_ply(path, io::CloudView(grid, &*scan.result.mesh), {ascii});

@@ -17,7 +17,8 @@ struct WrittenFile {
   std::string path;  ///< where it was written
 };
 
-/// Writes points.<points_format> and, where triangulation and line fitting ran, mesh.ply and
+/// Writes points.<points_format> (points_format "las": LAS 1.4 with the segmentation's classes,
+/// io/cloud/las_writer.hpp) and, where triangulation and line fitting ran, mesh.ply and
 /// mesh-linefit.ply (PLY and PCD binary unless `ascii`). `path_of` turns a file name into the path
 /// to write. Returns the files in the report's order. Throws helix::Error as the writers do.
 std::vector<WrittenFile> write_geometry_files(

@@ -14,7 +14,7 @@ namespace {
 
 void read_organized(const ScanInput& in, ProcessedScan& scan) {
   const auto t = std::chrono::steady_clock::now();
-  scan.organized = io::read_organized_scan(in.path);
+  scan.organized = io::read_organized_scan(in.path, in.ouster);
   scan.input = {in.path, io::to_string(io::detect_organized_format(in.path)), scan.organized.size(),
                 0, 0};
   scan.read_times.emplace_back("read", ms_since(t));

@@ -11,6 +11,7 @@
 
 #include "core/grid.hpp"
 #include "core/rig_profile.hpp"
+#include "io/ouster_reader.hpp"
 #include "process/pipeline.hpp"
 #include "process/preprocess.hpp"
 #include "process/report.hpp"
@@ -22,6 +23,7 @@ struct ScanInput {
   std::string path;  ///< .hxs recording, the thesis' text, or an organized scan
   std::string rig;   ///< raw helix scans: a profile name or JSON file in place of the scan's own
   bool organized_ok = true;  ///< false: a raw helix scan only (io::load_raw_scan says why not)
+  io::OusterReadOptions ouster;  ///< which frame of an Ouster capture
 };
 
 /// A processed scan: its grid with the stages' channels, what the stages found, and the times.

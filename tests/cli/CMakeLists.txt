@@ -12,3 +12,12 @@ helix_test(test_end_to_end SOURCES test_end_to_end.cpp
   LIBS helix_io helix_scene helix_process nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(test_end_to_end PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_end_to_end helixscan)
+# LAS export read back by loaders.gl under node (web/node_modules, `npm ci`).
+find_program(HELIX_NODE node)
+if(NOT HELIX_NODE)
+  set(HELIX_NODE node)
+endif()
+helix_test(test_las_cli SOURCES test_las_cli.cpp LIBS helix_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_las_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>"
+  HELIX_NODE="${HELIX_NODE}")
+add_dependencies(test_las_cli helixscan)

@@ -10,7 +10,17 @@ helix_test(test_cloud_writers SOURCES test_cloud_writers.cpp LIBS helix_io)
 # Real-sensor organized scans (docs/formats.md "Real-sensor scans read by helixscan").
 helix_test(test_real_uos3d SOURCES test_real_uos3d.cpp LIBS helix_io Eigen3::Eigen)
 helix_test(test_real_ouster SOURCES test_real_ouster.cpp LIBS helix_io Eigen3::Eigen)
+# OpenSSL's MD5: the Ouster SDK's digests of the shared low-data frame.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+helix_test(test_ouster_profiles SOURCES test_ouster_profiles.cpp LIBS helix_io OpenSSL::Crypto)
 helix_test(test_real_pcd SOURCES test_real_pcd.cpp LIBS helix_io Eigen3::Eigen liblzf::liblzf)
 helix_test(test_real_sick SOURCES test_real_sick.cpp LIBS helix_io Eigen3::Eigen)
 helix_test(test_real_organized_scan SOURCES test_real_organized_scan.cpp LIBS helix_io Eigen3::Eigen)
 helix_test(test_uos3d_pose SOURCES test_uos3d_pose.cpp LIBS helix_io Eigen3::Eigen)
+# LAS export, read back by an independent reader (loaders.gl under node, web/node_modules).
+find_program(HELIX_NODE node)
+if(NOT HELIX_NODE)
+  set(HELIX_NODE node)
+endif()
+helix_test(test_las_writer SOURCES test_las_writer.cpp LIBS helix_io)
+target_compile_definitions(test_las_writer PRIVATE HELIX_NODE="${HELIX_NODE}")
