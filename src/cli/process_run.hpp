@@ -24,7 +24,7 @@ struct ProcessRequest {
   std::string segment_spec;           ///< --segment METHOD[:k=v,...]
   bool line_fit = false;              ///< --line-fit
   std::set<std::string> given_flags;  ///< stage flags the command line set (note_given_flags)
-  io::OusterReadOptions ouster;       ///< --frame: which frame of an Ouster capture
+  io::OusterReadOptions ouster{};     ///< --frame: which frame of an Ouster capture
 };
 
 /// Adds the flags shared by `process` and `demo`: --rig, --format, --ascii, --no-preprocessed,

@@ -34,7 +34,7 @@ struct ConvertArgs {
   bool preprocessed = false;
   bool ascii = false;
   bool mesh = false;
-  io::OusterReadOptions ouster;  ///< --frame
+  io::OusterReadOptions ouster{};  ///< --frame
 };
 
 bool is_cloud_extension(const std::string& ext) {

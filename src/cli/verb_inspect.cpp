@@ -27,7 +27,7 @@ namespace {
 struct InspectOptions {
   std::string file;
   bool json = false;
-  io::OusterReadOptions ouster;  ///< --frame
+  io::OusterReadOptions ouster{};  ///< --frame
 };
 
 std::string count_or_unknown(const nlohmann::json& n) {

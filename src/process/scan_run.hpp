@@ -23,7 +23,7 @@ struct ScanInput {
   std::string path;  ///< .hxs recording, the thesis' text, or an organized scan
   std::string rig;   ///< raw helix scans: a profile name or JSON file in place of the scan's own
   bool organized_ok = true;  ///< false: a raw helix scan only (io::load_raw_scan says why not)
-  io::OusterReadOptions ouster;  ///< which frame of an Ouster capture
+  io::OusterReadOptions ouster{};  ///< which frame of an Ouster capture
 };
 
 /// A processed scan: its grid with the stages' channels, what the stages found, and the times.

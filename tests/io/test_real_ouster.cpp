@@ -201,19 +201,19 @@ TEST(OusterReader, MalformedCapturesNameTheByte) {
   expect_error([&] { read_ouster_pcap_bytes(as_bytes(other.bytes()), "imu.pcap", m); }, E::input,
                {"imu.pcap", "no UDP payload of 6464 bytes"});
   expect_error([&] { read_ouster_pcap_bytes(as_bytes(std::string("abc")), "s.pcap", m); }, E::input,
-               {"s.pcap: byte 0", "24-byte header"});
+               {"s.pcap: byte 0", "not a capture libpcap reads"});
   std::string magic = real;
   magic[0] = 'X';
   expect_error([&] { read_ouster_pcap_bytes(as_bytes(magic), "g.pcap", m); }, E::input,
-               {"g.pcap: byte 0", "not a libpcap capture"});
+               {"g.pcap: byte 0", "not a capture libpcap reads", "unknown file format"});
   std::string link = real;
   link[20] = '\x69';  // 105: IEEE 802.11
   expect_error([&] { read_ouster_pcap_bytes(as_bytes(link), "l.pcap", m); }, E::input,
                {"l.pcap: byte 20", "link type 105"});
   std::string huge = real;
-  huge[24 + 8 + 2] = '\x7f';  // incl_len of record 0 → 8 MiB
+  huge[24 + 8 + 2] = '\x7f';  // incl_len of record 0 → 8 MiB: libpcap refuses the record
   expect_error([&] { read_ouster_pcap_bytes(as_bytes(huge), "h.pcap", m); }, E::input,
-               {"h.pcap: byte 32", "record 0 claims"});
+               {"h.pcap: byte 24", "record 0 is malformed", "libpcap"});
 }
 
 TEST(OusterReader, FrameCutShortLeavesItsMissingColumnsInvalid) {
