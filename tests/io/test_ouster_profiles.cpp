@@ -190,7 +190,7 @@ TEST(OusterProfiles, DualReturnKeepsTheSecondReturnAsItsOwnChannels) {
       EXPECT_DOUBLE_EQ(range2[k], (test_range(u, mid) + 1000) * 1e-3);
       EXPECT_EQ(amp[k], static_cast<float>(u));
       EXPECT_EQ(amp2[k], static_cast<float>(u + 1));
-      EXPECT_NEAR(time[k], 1.0 + mid * 97'656e-9, 1e-9);
+      EXPECT_NEAR(time[k], 1.0 + static_cast<double>(mid) * 97'656e-9, 1e-9);
       // Both returns lie on the same beam: the second 1 m further along it.
       const double r1 = std::hypot(x[k], z[k]), r2 = std::hypot(x2[k], z2[k]);
       EXPECT_GT(r2 - r1, 0.9);
