@@ -1,6 +1,6 @@
-/// `helixscan convert FILE -o FILE.{ply,obj,pcd,xyz,csv,las,txt,hxs}`: between the formats helixscan
-/// reads and writes (SPEC §7, §8). A raw scan becomes points through preprocessing (3.3.1); a
-/// real-sensor organized scan is already points.
+/// `helixscan convert FILE -o FILE.{ply,obj,pcd,xyz,csv,las,txt,hxs}`: between the formats
+/// helixscan reads and writes (SPEC §7, §8). A raw scan becomes points through preprocessing
+/// (3.3.1); a real-sensor organized scan is already points.
 
 #include <fmt/core.h>
 
@@ -95,8 +95,9 @@ int run_convert(const ConvertArgs& args) {
   if (args.mesh) return convert_to_mesh(args, ext, in_format, rig);
   // LAS is written from a scan's grid (its returns, times and channels), not from a PLY.
   if (ext == "las" && in_format == io::FileFormat::ply)
-    throw Error::usage(args.output, "a LAS file is written from a scan; a PLY converts to .ply, "
-                                    ".obj, .pcd, .xyz or .csv");
+    throw Error::usage(args.output,
+                       "a LAS file is written from a scan; a PLY converts to .ply, "
+                       ".obj, .pcd, .xyz or .csv");
 
   if (in_format == io::FileFormat::ply) {
     if (!is_cloud_extension(ext))
@@ -155,8 +156,9 @@ int run_convert(const ConvertArgs& args) {
       throw Error::usage(args.output, "the input is already a .hxs recording");
     write_recording_from(scan, args.output);
   } else {
-    throw Error::usage(args.output, "unknown output extension '." + ext +
-                                        "': expected .ply, .obj, .pcd, .xyz, .csv, .las, .txt or .hxs");
+    throw Error::usage(args.output,
+                       "unknown output extension '." + ext +
+                           "': expected .ply, .obj, .pcd, .xyz, .csv, .las, .txt or .hxs");
   }
   fmt::print("{} → {}: {}\n", args.input, args.output, describe(scan.samples.size(), "samples"));
   return 0;
@@ -169,8 +171,8 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
   CLI::App* sub = app.add_subcommand(
       "convert",
       "Convert between formats: a raw scan (.hxs, thesis text) to points (.ply .obj .pcd .xyz "
-      ".csv .las, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY or a "
-      "real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV) to the point "
+      ".csv .las, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY or "
+      "a real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV) to the point "
       "formats (LAS 1.4 from a scan only)");
   sub->add_option("input", args->input, "file to convert (recognised by content)")
       ->required()

@@ -121,28 +121,25 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
   raw.timestamp_ns.assign(w, 0);
   raw.measurement_id.assign(w, 0);
   raw.status.assign(w, 0);
+  // Each field the profile has, with the SDK's element size of it (REFLECTIVITY: LEGACY's 16
+  // bits, the eUDP profiles' 8).
   struct RawSource {
+    const char* name;
     const OusterField* field;
-    std::vector<std::uint32_t>* values;
+    std::size_t sdk_bytes;
   };
   std::vector<RawSource> sources;
-  auto raw_field = [&](const char* field_name, const OusterField& f, std::size_t sdk_bytes) {
-    if (!f.present()) return;
-    raw.fields.push_back({field_name, sdk_bytes, std::vector<std::uint32_t>(w * h, 0)});
-  };
-  raw_field("RANGE", layout.range_mm, 4);
-  raw_field("REFLECTIVITY", layout.reflectivity, layout.sdk_reflectivity_bytes);
-  raw_field("SIGNAL", layout.signal, 2);
-  raw_field("NEAR_IR", layout.near_ir, 2);
-  raw_field("RANGE2", layout.range2_mm, 4);
-  raw_field("REFLECTIVITY2", layout.reflectivity2, 1);
-  raw_field("SIGNAL2", layout.signal2, 2);
-  {
-    std::size_t i = 0;
-    for (const OusterField* f : {&layout.range_mm, &layout.reflectivity, &layout.signal,
-                                 &layout.near_ir, &layout.range2_mm, &layout.reflectivity2,
-                                 &layout.signal2})
-      if (f->present()) sources.push_back({f, &raw.fields[i++].values});
+  for (const RawSource& src :
+       {RawSource{"RANGE", &layout.range_mm, 4},
+        {"REFLECTIVITY", &layout.reflectivity, layout.sdk_reflectivity_bytes},
+        {"SIGNAL", &layout.signal, 2},
+        {"NEAR_IR", &layout.near_ir, 2},
+        {"RANGE2", &layout.range2_mm, 4},
+        {"REFLECTIVITY2", &layout.reflectivity2, 1},
+        {"SIGNAL2", &layout.signal2, 2}}) {
+    if (!src.field->present()) continue;
+    sources.push_back(src);
+    raw.fields.push_back({src.name, src.sdk_bytes, std::vector<std::uint32_t>(w * h, 0)});
   }
 
   // Where a return lands: the range along the beam of staggered pixel s, in our frame.
@@ -153,7 +150,9 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
   };
   // FW 2.x reports calibrated reflectivity 0..255 (legacy in a 16-bit field: older firmware's
   // uncalibrated counts are clamped).
-  auto reflectivity = [](std::uint32_t v) { return static_cast<float>(std::min<std::uint32_t>(v, 255)); };
+  auto reflectivity = [](std::uint32_t v) {
+    return static_cast<float>(std::min<std::uint32_t>(v, 255));
+  };
 
   long frames_seen = -1;
   std::uint32_t current = 0;
@@ -176,10 +175,9 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
       const unsigned char* col = p + col_at;
       const std::uint16_t mid = le::get_u16(col + 8);
       if (mid >= w)
-        throw Error::input(
-            name + ": byte " + std::to_string(dg.payload_offset + col_at + 8),
-            "measurement id " + std::to_string(mid) + " outside 0.." + std::to_string(w - 1) +
-                " (columns_per_frame of the metadata)");
+        throw Error::input(name + ": byte " + std::to_string(dg.payload_offset + col_at + 8),
+                           "measurement id " + std::to_string(mid) + " outside 0.." +
+                               std::to_string(w - 1) + " (columns_per_frame of the metadata)");
       // Legacy columns carry their own frame id: one of another frame is skipped.
       if (layout.legacy() && le::get_u16(col + 10) != current) continue;
       const std::uint32_t status = layout.column_status(col, h);
@@ -188,9 +186,10 @@ OusterFrame read_ouster_pcap_bytes(std::span<const unsigned char> pcap, const st
       raw.measurement_id[mid] = mid;
       raw.status[mid] = status;
       const unsigned char* pixels = col + layout.column_header_bytes();
-      for (const RawSource& src : sources)
+      for (std::size_t i = 0; i < sources.size(); ++i)
         for (std::size_t u = 0; u < h; ++u)
-          (*src.values)[u * w + mid] = src.field->read(pixels + u * layout.pixel_bytes);
+          raw.fields[i].values[u * w + mid] =
+              sources[i].field->read(pixels + u * layout.pixel_bytes);
       if (!layout.column_valid(status)) continue;  // column not measured
       ++frame.columns;
       const double stamp_s = static_cast<double>(stamp_ns) * 1e-9;

@@ -1,8 +1,8 @@
 #pragma once
 /// One frame of an Ouster lidar (any UDP lidar profile of io/sensors/ouster_profile.hpp, as
-/// recorded in a libpcap or pcapng file) into an organized, non-helix Grid: one row per beam, one column per azimuth step, destaggered so that
-/// a column is one direction; geometry from the sensor's metadata JSON as the Ouster SDK computes
-/// it.
+/// recorded in a libpcap or pcapng file) into an organized, non-helix Grid: one row per beam, one
+/// column per azimuth step, destaggered so that a column is one direction; geometry from the
+/// sensor's metadata JSON as the Ouster SDK computes it.
 
 #include <array>
 #include <cstddef>
@@ -52,8 +52,8 @@ struct OusterReadOptions {
 /// by measurement id), named and decoded as the Ouster SDK's LidarScan holds them: what its
 /// digests hash. 0 where a column was not received.
 struct OusterRawField {
-  std::string name;        ///< RANGE (mm), REFLECTIVITY, SIGNAL, NEAR_IR, RANGE2, …
-  std::size_t sdk_bytes;   ///< the SDK's element size of the field (RANGE 4, NEAR_IR 2, …)
+  std::string name;       ///< RANGE (mm), REFLECTIVITY, SIGNAL, NEAR_IR, RANGE2, …
+  std::size_t sdk_bytes;  ///< the SDK's element size of the field (RANGE 4, NEAR_IR 2, …)
   std::vector<std::uint32_t> values;
 };
 struct OusterRawFrame {

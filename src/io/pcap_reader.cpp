@@ -19,7 +19,7 @@ namespace {
 constexpr std::uint32_t kMagicMicro = 0xa1b2c3d4;
 constexpr std::uint32_t kMagicNano = 0xa1b23c4d;
 constexpr std::uint32_t kPcapngSection = 0x0a0d0d0a;  // a pcapng file's first block type
-constexpr std::size_t kMaxPendingDatagrams = 64;  // fragments of more are dropped, oldest first
+constexpr std::size_t kMaxPendingDatagrams = 64;      // fragments of more are dropped, oldest first
 
 // Link types (tcpdump.org/linktypes.html) whose network layer we can find.
 constexpr std::uint32_t kLinkNull = 0, kLinkEthernet = 1, kLinkRaw = 101, kLinkSll = 113,
@@ -112,8 +112,8 @@ PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& 
                                                err.data()),
       &pcap_close);
   if (!pcap)
-    throw Error::input(where(0), std::string("not a capture libpcap reads (pcap or pcapng): ") +
-                                     err.data());
+    throw Error::input(where(0),
+                       std::string("not a capture libpcap reads (pcap or pcapng): ") + err.data());
   std::FILE* f = stream.release();  // pcap_close closes it now
   const bool pcapng = le::get_u32(file.data()) == kPcapngSection;
   const bool swapped = pcap_is_swapped(pcap.get()) != 0;
@@ -161,8 +161,7 @@ PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& 
     const long after = std::ftell(f);
     const std::size_t record = stats.records++;
     const std::size_t incl = hdr->caplen;
-    const std::size_t body =
-        data_offset(after < 0 ? 0 : static_cast<std::size_t>(after), incl);
+    const std::size_t body = data_offset(after < 0 ? 0 : static_cast<std::size_t>(after), incl);
     const std::uint64_t time_ns = static_cast<std::uint64_t>(hdr->ts.tv_sec) * 1'000'000'000ull +
                                   static_cast<std::uint64_t>(hdr->ts.tv_usec);
     const std::span<const unsigned char> frame(bytes, incl);
@@ -237,8 +236,8 @@ PcapStats read_pcap_udp(std::span<const unsigned char> file, const std::string& 
       continue;
     }
     ++stats.datagrams;
-    if (!on_datagram({record, data_at + 8, time_ns, be16(&udp[0]), be16(&udp[2]),
-                      udp.subspan(8, len - 8)}))
+    if (!on_datagram(
+            {record, data_at + 8, time_ns, be16(&udp[0]), be16(&udp[2]), udp.subspan(8, len - 8)}))
       return stats;
   }
   for (const Reassembly& r : pending) stats.fragments_left += r.fragments;

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
-#include <nlohmann/json.hpp>
 
 #include "cli/cli_run.hpp"
 #include "io/ply_reader.hpp"

@@ -37,8 +37,8 @@ Grid test_grid() {
     time[k] = 100.0 + 0.001 * static_cast<double>(k);
   }
   noisy[0] = 1;
-  seg[1] = 4;  // floor
-  seg[2] = 5;  // wall
+  seg[1] = 4;           // floor
+  seg[2] = 5;           // wall
   seg[3] = seg[4] = 0;  // an object
   valid[5] = 0;
   r2[3] = 5.0;

@@ -160,10 +160,10 @@ std::string capture(const OusterLayout& layout, int frames) {
   testing::PcapBuilder b;
   for (int f = 0; f < frames; ++f)
     for (std::size_t first = 0; first < 1024; first += 16)
-      b.ip_packet(testing::PcapBuilder::udp(eudp_packet(layout, 32, 16,
-                                                        static_cast<std::uint16_t>(100 + f), first,
-                                                        f == 0 ? test_range : other_range)),
-                  static_cast<std::uint16_t>(first));
+      b.ip_packet(
+          testing::PcapBuilder::udp(eudp_packet(layout, 32, 16, static_cast<std::uint16_t>(100 + f),
+                                                first, f == 0 ? test_range : other_range)),
+          static_cast<std::uint16_t>(first));
   return b.bytes();
 }
 
@@ -200,8 +200,8 @@ TEST(OusterProfiles, DualReturnKeepsTheSecondReturnAsItsOwnChannels) {
 }
 
 TEST(OusterProfiles, EveryOtherProfileDecodesItsRanges) {
-  for (const char* name :
-       {"RNG19_RFL8_SIG16_NIR16", "RNG15_RFL8_NIR8", "FIVE_WORD_PIXEL", "FUSA_RNG15_RFL8_NIR8_DUAL"}) {
+  for (const char* name : {"RNG19_RFL8_SIG16_NIR16", "RNG15_RFL8_NIR8", "FIVE_WORD_PIXEL",
+                           "FUSA_RNG15_RFL8_NIR8_DUAL"}) {
     SCOPED_TRACE(name);
     const OusterMetadata m = parse_ouster_metadata(metadata_with_profile(name), "p.json");
     const OusterLayout& layout = ouster_layout(m.profile);
@@ -210,7 +210,8 @@ TEST(OusterProfiles, EveryOtherProfileDecodesItsRanges) {
     EXPECT_EQ(f.columns, 1024u);
     EXPECT_EQ(f.frame_id, 100u);
     const auto range = f.grid.get<double>(channel::kRangeM);
-    const std::size_t k = 3 * 1024 + (77 + static_cast<std::size_t>(m.pixel_shift_by_row[3])) % 1024;
+    const std::size_t k =
+        3 * 1024 + (77 + static_cast<std::size_t>(m.pixel_shift_by_row[3])) % 1024;
     EXPECT_DOUBLE_EQ(range[k], test_range(3, 77) * 1e-3);
     EXPECT_EQ(testing::valid_count(f.grid), 32u * 1024u);
     EXPECT_EQ(f.grid.has(channel::kRange2M), layout.dual());

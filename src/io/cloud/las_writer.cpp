@@ -52,8 +52,8 @@ std::uint16_t intensity_of(float amplitude) {
 std::uint8_t las_class_of(bool noisy, std::int32_t segment, const LasClasses& classes) {
   if (noisy) return las_class::kLowNoise;
   if (segment >= 0 && segment == classes.ground) return las_class::kGround;
-  if (segment >= 0 && std::find(classes.environment.begin(), classes.environment.end(),
-                                segment) != classes.environment.end())
+  if (segment >= 0 && std::find(classes.environment.begin(), classes.environment.end(), segment) !=
+                          classes.environment.end())
     return las_class::kBuilding;
   return las_class::kUnclassified;
 }
@@ -136,9 +136,9 @@ void write_las(const std::string& path, const Grid& grid, const LasWriteOptions&
     r[14] = static_cast<unsigned char>(p.return_number | (p.returns << 4));
     r[15] = 0;  // classification flags, scanner channel, scan direction, edge of flight line
     r[16] = p.classification;
-    r[17] = 0;                // user data
-    le::put_u16(r + 18, 0);   // scan angle: not recorded
-    le::put_u16(r + 20, 0);   // point source id
+    r[17] = 0;               // user data
+    le::put_u16(r + 18, 0);  // scan angle: not recorded
+    le::put_u16(r + 20, 0);  // point source id
     le::put_f64(r + 22, p.time_s);
     ++by_return[p.return_number - 1];
   }
@@ -158,7 +158,7 @@ void write_las(const std::string& path, const Grid& grid, const LasWriteOptions&
   std::string header(kHeaderBytes, '\0');
   auto* h = reinterpret_cast<unsigned char*>(header.data());
   std::memcpy(h, "LASF", 4);
-  le::put_u16(h + 4, 0);  // file source id: no flight line
+  le::put_u16(h + 4, 0);                   // file source id: no flight line
   le::put_u16(h + 6, kGlobalEncodingWkt);  // bit 0 clear: GPS week time (the sensor's clock)
   h[24] = 1;
   h[25] = 4;

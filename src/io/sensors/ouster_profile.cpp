@@ -8,6 +8,7 @@ namespace helix::io {
 
 namespace {
 
+// clang-format off
 // {offset, bytes, mask, shift} per field; {} = absent. The 15-bit ranges count 8 mm steps (shift
 // −3), the low-data near-IR byte counts 16 (shift −4 of the byte, or >> 4 of its u16 word).
 constexpr std::array<OusterLayout, 6> kLayouts{{
@@ -30,6 +31,7 @@ constexpr std::array<OusterLayout, 6> kLayouts{{
      {0, 4, 0x7fff, -3}, {2, 1, 0, 0}, {}, {3, 1, 0xff, -4},
      {4, 4, 0x7fff, -3}, {6, 1, 0, 0}, {}, 1},
 }};
+// clang-format on
 
 }  // namespace
 

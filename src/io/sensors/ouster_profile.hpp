@@ -1,8 +1,8 @@
 #pragma once
 /// Ouster lidar UDP packet layouts, one per `data_format.udp_profile_lidar` of the sensor metadata
-/// (Ouster's sensor documentation, "Sensor Data": LEGACY and the eUDP profiles of FW 2.2+). Offsets,
-/// masks and shifts of each pixel field as the Ouster SDK's packet-format tables read them, so
-/// that a field decodes to the SDK's value (RANGE in mm, REFLECTIVITY, SIGNAL, NEAR_IR).
+/// (Ouster's sensor documentation, "Sensor Data": LEGACY and the eUDP profiles of FW 2.2+).
+/// Offsets, masks and shifts of each pixel field as the Ouster SDK's packet-format tables read
+/// them, so that a field decodes to the SDK's value (RANGE in mm, REFLECTIVITY, SIGNAL, NEAR_IR).
 
 #include <cstddef>
 #include <cstdint>
