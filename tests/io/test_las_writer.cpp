@@ -62,7 +62,8 @@ std::vector<Expected> expected_points(const Grid& g) {
   std::vector<Expected> e;
   for (std::size_t k = 0; k < 5; ++k) {
     const std::uint16_t in = static_cast<std::uint16_t>(std::lround(amp[k] * 257.0f));
-    e.push_back({x[k], -z[k], y[k], in, 1, k == 3 ? 2 : 1, classes[k], 100.0 + 0.001 * k});
+    e.push_back({x[k], -z[k], y[k], in, 1, k == 3 ? 2 : 1, classes[k],
+                 100.0 + 0.001 * static_cast<double>(k)});
     if (k == 3) e.push_back({2.0, -4.25, 0.5, 65535, 2, 2, 1, 100.003});
   }
   return e;
