@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "io/ouster_reader.hpp"
+#include "io/sensors/ouster_reader.hpp"
 #include "process/pipeline.hpp"
 
 namespace helix::cli {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/cloud/cloud_view.hpp"
+#include "io/cloud/cloud_writer.hpp"
 #include "io/cloud/las_writer.hpp"
-#include "io/cloud_view.hpp"
-#include "io/cloud_writer.hpp"
-#include "io/ply_writer.hpp"
+#include "io/cloud/ply_writer.hpp"
 
 namespace helix::process {
 

@@ -11,7 +11,7 @@
 
 #include "core/grid.hpp"
 #include "core/rig_profile.hpp"
-#include "io/ouster_reader.hpp"
+#include "io/sensors/ouster_reader.hpp"
 #include "process/pipeline.hpp"
 #include "process/preprocess.hpp"
 #include "process/report.hpp"

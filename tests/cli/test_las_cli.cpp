@@ -12,8 +12,8 @@
 #include <set>
 
 #include "cli/cli_run.hpp"
-#include "io/ply_reader.hpp"
-#include "io/point_cloud.hpp"
+#include "io/cloud/ply_reader.hpp"
+#include "io/cloud/point_cloud.hpp"
 #include "las_readback.hpp"
 #include "shared_data.hpp"
 

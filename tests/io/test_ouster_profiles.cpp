@@ -11,8 +11,8 @@
 
 #include "core/sensor_channels.hpp"
 #include "io/file_util.hpp"
-#include "io/ouster_reader.hpp"
-#include "io/pcap_reader.hpp"
+#include "io/sensors/ouster_reader.hpp"
+#include "io/sensors/pcap_reader.hpp"
 #include "pcap_builder.hpp"
 #include "real_scan_checks.hpp"
 
