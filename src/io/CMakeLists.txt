@@ -27,6 +27,7 @@ helix_library(io
     cloud/pcd_writer.cpp
     cloud/xyz_writer.cpp
     cloud/cloud_writer.cpp
+    cloud/las_writer.cpp
     cloud/pcd_header.cpp
     cloud/pcd_reader.cpp
     cloud/pcd_grid.cpp
@@ -35,11 +36,12 @@ helix_library(io
     sensors/pcap_reader.cpp
     sensors/ouster_metadata.cpp
     sensors/ouster_reader.cpp
+    sensors/ouster_profile.cpp
     sensors/sick_csv_reader.cpp
     sensors/organized_scan.cpp
     sensors/organized_summary.cpp
   PUBLIC_DEPS helix_core
-  PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf TBB::tbb
+  PRIVATE_DEPS ZLIB::ZLIB liblzf::liblzf TBB::tbb PkgConfig::PCAP
 )
 # Unity batches: the readers and writers parse the same std, core and JSON headers; a batch parses
 # them once.

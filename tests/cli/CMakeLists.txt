@@ -19,3 +19,12 @@ helix_test(test_flags SOURCES test_flags.cpp LIBS helix_cli)
 helix_test(test_hostile_inputs SOURCES test_hostile_inputs.cpp LIBS helix_io)
 target_compile_definitions(test_hostile_inputs PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_hostile_inputs helixscan)
+# LAS export read back by loaders.gl under node (web/node_modules, `npm ci`).
+find_program(HELIX_NODE node)
+if(NOT HELIX_NODE)
+  set(HELIX_NODE node)
+endif()
+helix_test(test_las_cli SOURCES test_las_cli.cpp LIBS helix_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_las_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>"
+  HELIX_NODE="${HELIX_NODE}")
+add_dependencies(test_las_cli helixscan)
