@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.hpp"
 #include "io/cloud/cloud_view.hpp"
 #include "io/cloud/cloud_writer.hpp"
 #include "io/cloud/las_writer.hpp"
