@@ -8,7 +8,7 @@ helix_library(acquire
     live_preview.cpp
     planner.cpp
     measure.cpp
-  PUBLIC_DEPS helix_device helix_sim helix_replay helix_scene helix_io helix_core Threads::Threads
+  PUBLIC_DEPS helix_device helix_sim helix_replay helix_sick helix_scene helix_io helix_core Threads::Threads
   PRIVATE_DEPS fmt::fmt
 )
 # One unity batch: the seven files parse the same device, scene and JSON headers, and compile the

@@ -7,6 +7,7 @@
 #include "core/rig_profile.hpp"
 #include "device/replay/replay_device.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
+#include "device/sick/sick_device.hpp"
 #include "device/sim/sim_device.hpp"
 
 namespace helix::acquire {
@@ -34,11 +35,17 @@ std::unique_ptr<Device> make_replay(const std::string& file, const DeviceRequest
       r.as_fast_as_possible ? replay::Pacing::as_fast_as_possible : replay::Pacing::real_time);
 }
 
+std::unique_ptr<Device> make_sick(const std::string& address, const DeviceRequest& r) {
+  return sick::open_sick_device(
+      sick::parse_sick_spec(address, resolve_rig_profile(r.rig.empty() ? "sick-turntable" : r.rig)));
+}
+
 }  // namespace
 
 std::vector<std::string> device_drivers() {
   return {"sim:SCENE (the virtual rig; a built-in scene name or a scene file)",
-          "replay:FILE (a .hxs recording or thesis text played back as a device)"};
+          "replay:FILE (a .hxs recording or thesis text played back as a device)",
+          "sick:HOST[:PORT] (a SICK TiM/LMS scanner over CoLa-B/TCP, port 2112 by default)"};
 }
 
 std::unique_ptr<Device> make_device(const DeviceRequest& r) {
@@ -54,6 +61,11 @@ std::unique_ptr<Device> make_device(const DeviceRequest& r) {
     if (argument.empty())
       throw Error::usage("--device", "'replay:' needs a file, e.g. replay:scan.hxs");
     return make_replay(argument, r);
+  }
+  if (driver == "sick") {
+    if (argument.empty())
+      throw Error::usage("--device", "'sick:' needs the scanner's address, e.g. sick:192.168.0.1");
+    return make_sick(argument, r);
   }
   std::string known;
   for (const auto& d : device_drivers()) known += "\n  " + d;

@@ -1,5 +1,5 @@
 #pragma once
-/// Opening a device from its spec string ("sim:two-objects", "sim:my-scene.json",
+/// Opening a device from its spec string ("sim:two-objects", "sim:my-scene.json", "sick:10.0.0.5",
 /// "replay:scan.hxs"): the one place that knows which drivers exist (SPEC §2.4). The engine
 /// itself only ever sees the Device interface.
 

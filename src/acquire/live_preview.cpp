@@ -24,7 +24,7 @@ void TourAssembler::close_cell() {
     const double q1 = geometry_.q1_rad(cell_count_);
     const double q2 = geometry_.q2_rad(reduce_e2_deg(cell_e2_deg_ / n));
     double x = 0, y = 0, z = 0;
-    BeamGeometry::xyz_m(cell_range_m_ / n, q1, q2, x, y, z);
+    geometry_.point_m(cell_range_m_ / n, q1, q2, x, y, z);
     current_.xyz_m.push_back(static_cast<float>(x));
     current_.xyz_m.push_back(static_cast<float>(y));
     current_.xyz_m.push_back(static_cast<float>(z));

@@ -25,7 +25,8 @@ class BeamGeometry {
       : counts_(static_cast<double>(rig.azimuth_counts_per_rev)),
         q1_offset_deg_(rig.azimuth_offset_deg),
         q2_factor_(rig.elevation_per_mirror_deg * kDegToRad),
-        q2_offset_rad_(rig.elevation_offset_deg * kDegToRad) {}
+        q2_offset_rad_(rig.elevation_offset_deg * kDegToRad),
+        turntable_(is_turntable(rig)) {}
 
   /// Eq. 3.21: Q1 = RawE1 × 360 / counts per rev (+ the rig's azimuth offset), radians.
   double q1_rad(std::uint32_t raw_e1) const {
@@ -34,6 +35,21 @@ class BeamGeometry {
   /// SPEC §1: Q2 = factor × E2 + offset, with E2 as the mirror's signed turn from its index (345°
   /// is −15°), so the elevation is continuous through the index. Radians.
   double q2_rad(double e2_deg) const { return q2_factor_ * signed_e2_deg(e2_deg) + q2_offset_rad_; }
+
+  /// The point of a beam at the rig's geometry: Eqs. 3.22–3.24 as they stand on the helical rig;
+  /// on a turntable rig the fast angle Q1 is the elevation and the slow Q2 the azimuth, so the
+  /// same equations take them swapped.
+  void point_m(double range_m, AngleTrig q1, AngleTrig q2, double& x, double& y, double& z) const {
+    if (turntable_)
+      xyz_m(range_m, q2, q1, x, y, z);
+    else
+      xyz_m(range_m, q1, q2, x, y, z);
+  }
+  void point_m(double range_m, double q1_rad, double q2_rad, double& x, double& y,
+               double& z) const {
+    point_m(range_m, {std::sin(q1_rad), std::cos(q1_rad)}, {std::sin(q2_rad), std::cos(q2_rad)}, x,
+            y, z);
+  }
 
   /// Eqs. 3.22–3.24: y up, azimuth from x towards z.
   static void xyz_m(double range_m, double q1_rad, double q2_rad, double& x, double& y, double& z) {
@@ -55,6 +71,7 @@ class BeamGeometry {
   double q1_offset_deg_;
   double q2_factor_;
   double q2_offset_rad_;
+  bool turntable_;
 };
 
 }  // namespace helix

@@ -15,6 +15,9 @@ const ParamTable<RigProfile>& RigProfile::params() {
     using R = RigProfile;
     ParamTable<R> t("rig profile");
     t.text("name", "name", &R::name, "profile name");
+    t.text("geometry", "geometry", &R::geometry,
+           "helical (the thesis' rig: fast azimuth head, slow mirror) or turntable (a 2D "
+           "scanner's vertical fan of beams turned by a turntable)");
     t.integer("azimuth_counts_per_rev", "azimuth-counts-per-rev", "counts", &R::azimuth_counts_per_rev,
               16, 1 << 24, "azimuth encoder counts per head revolution (RawE1 = 1..N)");
     t.real("azimuth_offset_deg", "azimuth-offset", "deg", &R::azimuth_offset_deg, -360, 360,
@@ -76,8 +79,42 @@ const ParamTable<RigProfile>& RigProfile::params() {
 
 RigProfile default_rig_profile() { return RigProfile{}; }
 
+RigProfile sick_turntable_rig_profile() {
+  RigProfile r;
+  r.name = "sick-turntable";
+  r.geometry = "turntable";
+  // TiM781S: 1/3° between beams, so 1080 counts would make a whole turn; the scanner sees 270° of
+  // it (811 beams). RawE1 = 1 is its first beam, −135° from straight ahead (SICK's −45°).
+  r.azimuth_counts_per_rev = 1080;
+  r.azimuth_offset_deg = -135.0 - 1.0 / 3.0;
+  // The turntable has no encoder of its own here: its angle is speed × time, in 0.001° counts.
+  r.elevation_counts_per_rev = 360000;
+  r.elevation_per_mirror_deg = 1.0;
+  r.elevation_offset_deg = 0.0;
+  // TiM781S data sheet: 0.05–25 m, systematic error ±60 mm, statistical error 20 mm, 16-bit DIST1.
+  r.sensor_min_range_m = 0.05;
+  r.sensor_max_range_m = 25.0;
+  r.range_accuracy_m = 0.06;
+  r.range_repeatability_m = 0.02;
+  r.range_bits = 16;
+  r.temperature_set_point_c = 25.0;
+  // 1080 counts × 15 scans/s = 16 200 beam positions per second (811 × 15 measured).
+  r.sample_rate_min_hz = 1.0;
+  r.sample_rate_max_hz = 50000.0;
+  // A servoed turntable and the scanner's own mirror motor: no ripple, no drift.
+  r.azimuth_ripple_1x = 0.0;
+  r.azimuth_ripple_2x = 0.0;
+  r.azimuth_drift = 0.0;
+  r.mirror_ripple = 0.0;
+  r.mirror_axis_height_m = 0.3;
+  return r;
+}
+
 void validate(const RigProfile& rig, const std::string& where, ErrorKind kind) {
   if (rig.name.empty()) throw Error(kind, where, "parameter 'name' must not be empty");
+  if (rig.geometry != "helical" && rig.geometry != "turntable")
+    throw Error(kind, where,
+                "parameter 'geometry' must be helical or turntable, got '" + rig.geometry + "'");
   RigProfile::params().validate(rig, kind);
   auto fail = [&](const std::string& what) { throw Error(kind, where, what); };
   if (rig.sensor_min_range_m >= rig.sensor_max_range_m)
@@ -151,6 +188,7 @@ RigProfile load_rig_profile(const std::string& path) {
 
 RigProfile resolve_rig_profile(const std::string& name_or_path) {
   if (name_or_path == RigProfile{}.name) return default_rig_profile();
+  if (name_or_path == "sick-turntable") return sick_turntable_rig_profile();
   return load_rig_profile(name_or_path);
 }
 

@@ -10,6 +10,11 @@ namespace helix {
 
 struct RigProfile {
   std::string name = "ar4000-helical";
+  /// How the two axes make a point (Eqs. 3.22–3.24). "helical": the fast axis turns the beam in
+  /// azimuth (Q1) and the slow one lifts it (Q2), the thesis' rig. "turntable": the fast axis is a
+  /// 2D scanner's beams fanning in a vertical plane (Q1 = the beam's elevation in that plane) and
+  /// the slow axis a turntable turning that plane about the vertical (Q2 = its azimuth).
+  std::string geometry = "helical";
 
   // Azimuth axis: scanner head on DC Motor A, belt drive (2.3.2, 2.4).
   int azimuth_counts_per_rev = 6152;  ///< RawE1 = 1..6152 ↔ 0..360°
@@ -72,6 +77,11 @@ double azimuth_peak_count_rate_hz(double mean_speed_deg_s, const RigProfile& rig
 
 /// The built-in default profile `ar4000-helical`.
 RigProfile default_rig_profile();
+/// The built-in profile `sick-turntable`: a SICK TiM781S (811 beams of 1/3° from −135° to +135°
+/// about straight ahead, 0.05–25 m) standing on a turntable that turns at the mirror speed.
+RigProfile sick_turntable_rig_profile();
+/// True for `geometry == "turntable"`.
+inline bool is_turntable(const RigProfile& rig) { return rig.geometry == "turntable"; }
 
 /// Cross-field checks beyond each field's range; throws Error(kind) naming the field.
 void validate(const RigProfile& rig, const std::string& where, ErrorKind kind = ErrorKind::usage);
@@ -84,7 +94,8 @@ nlohmann::json to_json(const RigProfile& rig);
 /// Loads a profile file (JSON). Throws Error::input naming the file.
 RigProfile load_rig_profile(const std::string& path);
 
-/// "ar4000-helical" gives the built-in profile; anything else is read as a file path.
+/// "ar4000-helical" and "sick-turntable" give the built-in profiles; anything else is read as a
+/// file path.
 RigProfile resolve_rig_profile(const std::string& name_or_path);
 
 }  // namespace helix

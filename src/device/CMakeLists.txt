@@ -4,7 +4,7 @@ target_include_directories(helix_device INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(helix_device INTERFACE helix_core)
 
 # hsif/: the library layer (appendix C) shared by every driver; sim/scene/ before sim/.
-foreach(driver hsif sim/scene sim replay)
+foreach(driver hsif sim/scene sim replay sick)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${driver}/CMakeLists.txt)
     add_subdirectory(${driver})
   endif()

@@ -183,7 +183,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
         AngleTrig q2_sc;
         // Q2 creeps up along the tour: rotate, don't recompute.
         q2_trig(q2_rad, q2_sc.sin, q2_sc.cos);
-        BeamGeometry::xyz_m(r, q1_trig[j], q2_sc, x[k], y[k], z[k]);
+        geometry.point_m(r, q1_trig[j], q2_sc, x[k], y[k], z[k]);
         valid[k] = 1;
         ++points;
         averaged += static_cast<std::uint64_t>(n_ranged[k]);
