@@ -12,3 +12,8 @@ helix_test(test_end_to_end SOURCES test_end_to_end.cpp
   LIBS helix_io helix_scene helix_process nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(test_end_to_end PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_end_to_end helixscan)
+# `acquire --device sick:` against the emulator of the shared TiM781S conversation.
+helix_test(test_sick_cli SOURCES test_sick_cli.cpp ${PROJECT_SOURCE_DIR}/tests/device/sick_emulator.cpp
+  LIBS helix_io helix_sick nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sick_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_sick_cli helixscan)

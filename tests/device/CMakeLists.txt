@@ -16,3 +16,9 @@ helix_test(test_optics_model SOURCES test_optics_model.cpp LIBS helix_scene)
 helix_test(test_optics_footprint SOURCES test_optics_footprint.cpp LIBS helix_scene)
 helix_test(test_sim_parallel SOURCES test_sim_parallel.cpp LIBS helix_sim helix_scene)
 helix_test(test_replay SOURCES test_replay.cpp LIBS helix_replay helix_io)
+# The SICK driver: CoLa-B codec and telegram decoder, and the device against an emulator built from
+# the shared TiM781S conversation.
+helix_test(test_sick_cola SOURCES test_sick_cola.cpp sick_emulator.cpp
+  LIBS helix_sick nlohmann_json::nlohmann_json)
+helix_test(test_sick_device SOURCES test_sick_device.cpp sick_emulator.cpp
+  LIBS helix_sick nlohmann_json::nlohmann_json)
