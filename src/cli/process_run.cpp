@@ -64,8 +64,8 @@ std::string create_output_dir(const std::string& dir) {
 void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
   if (with_rig)
     cmd.add_option("--rig", r.rig,
-                   "rig profile of a raw helix scan: ar4000-helical or a JSON file (default: the "
-                   "recording's, or ar4000-helical for text)");
+                   "rig profile of a raw helix scan: ar4000-helical, sick-turntable or a JSON "
+                   "file (default: the recording's, or ar4000-helical for text)");
   cmd.add_option("--format", r.points_format, "point cloud format of points.<format>")
       ->check(CLI::IsMember({"ply", "obj", "pcd", "xyz", "csv"}))
       ->capture_default_str();

@@ -170,7 +170,7 @@ nlohmann::json run_simulation(SimulateRequest o) {
 }
 
 void add_simulation_flags(CLI::App& cmd, SimulateRequest& o) {
-  cmd.add_option("--rig", o.rig, "rig profile: ar4000-helical (built in) or a JSON file");
+  cmd.add_option("--rig", o.rig, "rig profile: ar4000-helical or sick-turntable (built in) or a JSON file");
   add_param_flags(cmd, o.params, AcquisitionParams::params(), "Acquisition");
   add_param_flags(cmd, o.sim, sim::SimOptions::params(), "Simulator");
   add_param_flags(cmd, o.optics, sim::OpticsOptions::params(), "Sensor optics");

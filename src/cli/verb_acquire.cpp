@@ -170,7 +170,9 @@ void add_acquire_verb(CLI::App& app, VerbResult& result) {
   for (const auto& d : acquire::device_drivers()) drivers += "; " + d;
   cmd->add_option("--device", r->device.spec, "the device: DRIVER:ARGUMENT" + drivers)->required();
   cmd->add_option("-o,--output", r->options.output, "the recording to write: FILE.hxs")->required();
-  cmd->add_option("--rig", r->device.rig, "rig profile: ar4000-helical (built in) or a JSON file");
+  cmd->add_option("--rig", r->device.rig,
+                  "rig profile: ar4000-helical or sick-turntable (built in) or a JSON file "
+                  "(default: the driver's: sick-turntable for sick:)");
   cmd->add_flag("--as-fast-as-possible", r->device.as_fast_as_possible,
                 "sim/replay: no pacing; the engine then waits for the disk instead of dropping");
   cmd->add_flag("--json", r->json,

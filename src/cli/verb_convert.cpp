@@ -162,7 +162,7 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", args->output, "output file; its extension picks the format")
       ->required();
-  sub->add_option("--rig", args->rig, "rig profile: ar4000-helical or a JSON file");
+  sub->add_option("--rig", args->rig, "rig profile: ar4000-helical, sick-turntable or a JSON file");
   sub->add_flag("--preprocessed", args->preprocessed,
                 "with a .txt output: the preprocessed text (order, x, y, z mm, amplitude) instead "
                 "of the acquisition text");

@@ -108,7 +108,7 @@ void add_measure_verb(CLI::App& app, VerbResult& result) {
   for (const auto& d : acquire::device_drivers()) drivers += "; " + d;
   cmd->add_option("--device", a->device.spec, "the device" + drivers)->required();
   cmd->add_option("--rig", a->device.rig,
-                  "rig profile: ar4000-helical or a JSON file (default: the device's own)");
+                  "rig profile: ar4000-helical, sick-turntable or a JSON file (default: the device's own)");
   cmd->add_flag("--as-fast-as-possible", a->device.as_fast_as_possible,
                 "sim/replay: no pacing (the measurement runs in device time, not wall time)");
   cmd->add_option("--window", a->options.window_s,

@@ -44,7 +44,7 @@ void add_plan_verb(CLI::App& app, VerbResult& result) {
   cmd->add_option("--range", a->request.resolution_range_m,
                   "range at which to state the resolution (default: --max-range)")
       ->type_name("m");
-  cmd->add_option("--rig", a->rig, "rig profile: ar4000-helical (built in) or a JSON file");
+  cmd->add_option("--rig", a->rig, "rig profile: ar4000-helical or sick-turntable (built in) or a JSON file");
   cmd->add_flag("--json", a->json, "print the plan as JSON");
   cmd->callback([&result, a, cmd] {
     result.exit_code = run_verb("plan", [&] {

@@ -22,15 +22,16 @@ struct AngleTrig {
 class BeamGeometry {
  public:
   explicit BeamGeometry(const RigProfile& rig)
-      : counts_(static_cast<double>(rig.azimuth_counts_per_rev)),
+      : deg_per_count_(rig.azimuth_span_deg / static_cast<double>(rig.azimuth_counts_per_rev)),
         q1_offset_deg_(rig.azimuth_offset_deg),
         q2_factor_(rig.elevation_per_mirror_deg * kDegToRad),
         q2_offset_rad_(rig.elevation_offset_deg * kDegToRad),
         turntable_(is_turntable(rig)) {}
 
-  /// Eq. 3.21: Q1 = RawE1 × 360 / counts per rev (+ the rig's azimuth offset), radians.
+  /// Eq. 3.21: Q1 = RawE1 × 360 / counts per rev (+ the rig's azimuth offset), radians; a rig
+  /// whose counts span less than a turn (a 2D scanner's fan) takes its span for the 360.
   double q1_rad(std::uint32_t raw_e1) const {
-    return (static_cast<double>(raw_e1) * 360.0 / counts_ + q1_offset_deg_) * kDegToRad;
+    return (static_cast<double>(raw_e1) * deg_per_count_ + q1_offset_deg_) * kDegToRad;
   }
   /// SPEC §1: Q2 = factor × E2 + offset, with E2 as the mirror's signed turn from its index (345°
   /// is −15°), so the elevation is continuous through the index. Radians.
@@ -67,7 +68,7 @@ class BeamGeometry {
 
  private:
   static constexpr double kDegToRad = std::numbers::pi / 180.0;
-  double counts_;
+  double deg_per_count_;
   double q1_offset_deg_;
   double q2_factor_;
   double q2_offset_rad_;

@@ -20,6 +20,9 @@ const ParamTable<RigProfile>& RigProfile::params() {
            "scanner's vertical fan of beams turned by a turntable)");
     t.integer("azimuth_counts_per_rev", "azimuth-counts-per-rev", "counts", &R::azimuth_counts_per_rev,
               16, 1 << 24, "azimuth encoder counts per head revolution (RawE1 = 1..N)");
+    t.real("azimuth_span_deg", "azimuth-span", "deg", &R::azimuth_span_deg, 1, 360,
+           "angle the azimuth counts 1..N span (360 for a full head turn; a 2D scanner's fan: "
+           "N × its angular step)");
     t.real("azimuth_offset_deg", "azimuth-offset", "deg", &R::azimuth_offset_deg, -360, 360,
            "added to the azimuth Q1");
     t.integer("elevation_counts_per_rev", "elevation-counts-per-rev", "counts",
@@ -83,9 +86,10 @@ RigProfile sick_turntable_rig_profile() {
   RigProfile r;
   r.name = "sick-turntable";
   r.geometry = "turntable";
-  // TiM781S: 1/3° between beams, so 1080 counts would make a whole turn; the scanner sees 270° of
-  // it (811 beams). RawE1 = 1 is its first beam, −135° from straight ahead (SICK's −45°).
-  r.azimuth_counts_per_rev = 1080;
+  // TiM781S: 811 beams 1/3° apart, RawE1 = 1 its first, −135° from straight ahead (SICK's −45°),
+  // 811 its last (+135°): one scan is one tour, the wrap 811 → 1 the next scan.
+  r.azimuth_counts_per_rev = 811;
+  r.azimuth_span_deg = 811.0 / 3.0;
   r.azimuth_offset_deg = -135.0 - 1.0 / 3.0;
   // The turntable has no encoder of its own here: its angle is speed × time, in 0.001° counts.
   r.elevation_counts_per_rev = 360000;
@@ -98,7 +102,7 @@ RigProfile sick_turntable_rig_profile() {
   r.range_repeatability_m = 0.02;
   r.range_bits = 16;
   r.temperature_set_point_c = 25.0;
-  // 1080 counts × 15 scans/s = 16 200 beam positions per second (811 × 15 measured).
+  // 811 beams × 15 scans/s = 12 165 samples per second.
   r.sample_rate_min_hz = 1.0;
   r.sample_rate_max_hz = 50000.0;
   // A servoed turntable and the scanner's own mirror motor: no ripple, no drift.

@@ -18,6 +18,9 @@ struct RigProfile {
 
   // Azimuth axis: scanner head on DC Motor A, belt drive (2.3.2, 2.4).
   int azimuth_counts_per_rev = 6152;  ///< RawE1 = 1..6152 ↔ 0..360°
+  /// The angle RawE1 = 1..N spans: 360° for a head that turns all round; a 2D scanner's fan of N
+  /// beams spans N × its angular step (Eq. 3.21 with span / N for 360 / N).
+  double azimuth_span_deg = 360.0;
   double azimuth_offset_deg = 0.0;    ///< added to Q1 (index pulse to x axis)
 
   // Elevation axis: mirror on DC Motor E with a 2050:1 gearhead.
@@ -78,7 +81,8 @@ double azimuth_peak_count_rate_hz(double mean_speed_deg_s, const RigProfile& rig
 /// The built-in default profile `ar4000-helical`.
 RigProfile default_rig_profile();
 /// The built-in profile `sick-turntable`: a SICK TiM781S (811 beams of 1/3° from −135° to +135°
-/// about straight ahead, 0.05–25 m) standing on a turntable that turns at the mirror speed.
+/// about straight ahead, 0.05–25 m; RawE1 = beam 1..811) on a turntable turning at the mirror
+/// speed.
 RigProfile sick_turntable_rig_profile();
 /// True for `geometry == "turntable"`.
 inline bool is_turntable(const RigProfile& rig) { return rig.geometry == "turntable"; }

@@ -176,15 +176,33 @@ TEST_F(SickDeviceTest, AnUnknownAnswerIsNotFatal) {
 TEST_F(SickDeviceTest, AnOutputRangeThatDoesNotFitTheRigIsRefused) {
   testing::SickEmulator emu(conversation_);
   RigProfile rig = resolve_rig_profile("sick-turntable");
-  rig.azimuth_counts_per_rev = 720;  // 0.5° beams
+  rig.azimuth_span_deg = 0.5 * rig.azimuth_counts_per_rev;  // 0.5° beams
   SickDevice dev(parse_sick_spec(emu.spec().substr(5), rig));
   try {
     dev.open();
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.exit_code(), 4);
-    EXPECT_NE(std::string(e.what()).find("1080"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.333300°"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(SickDeviceTest, AFanWiderThanTheRigEndsTheStream) {
+  // A profile of 600 beams: the scanner's 811 do not fit; refused at the first telegram (the
+  // scanner's own output range is refused, so open cannot tell).
+  testing::EmulatorScript script;
+  script.refuse = {"LMPoutputRange"};
+  testing::SickEmulator emu(conversation_, script);
+  RigProfile rig = resolve_rig_profile("sick-turntable");
+  rig.azimuth_counts_per_rev = 600;
+  rig.azimuth_span_deg = 200.0;
+  SickDevice dev(parse_sick_spec(emu.spec().substr(5), rig));
+  dev.open();
+  dev.configure(params_for_all(scans_));
+  dev.start();
+  const Drained d = drain(dev);
+  EXPECT_NE(d.error.find("811 beams"), std::string::npos) << d.error;
+  EXPECT_TRUE(d.samples.empty());
 }
 
 TEST_F(SickDeviceTest, ChecksumErrorLosesThatTelegramAsAGap) {

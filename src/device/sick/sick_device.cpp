@@ -43,6 +43,9 @@ std::string why_not(const Answer& a, milliseconds timeout) {
   return "answered";
 }
 
+// SICK states steps in 1/10000°: 1/3° comes as 0.3333°.
+constexpr double kStepToleranceDeg = 1e-3;
+
 Command command(std::string method, std::string name, std::vector<std::uint8_t> args = {}) {
   return Command{std::move(method), std::move(name), std::move(args)};
 }
@@ -91,14 +94,12 @@ void SickDevice::open() {
     info_.output_step_deg = be32(a.arguments, 2) * 1e-4;
     info_.output_start_deg = static_cast<std::int32_t>(be32(a.arguments, 6)) * 1e-4;
     info_.output_stop_deg = static_cast<std::int32_t>(be32(a.arguments, 10)) * 1e-4;
-    const double counts = 360.0 / info_.output_step_deg;
-    if (std::abs(counts - spec_.rig.azimuth_counts_per_rev) > 0.5)
-      throw Error::device(name(), "the scanner's angular step " +
-                                      std::to_string(info_.output_step_deg) + "° gives " +
-                                      std::to_string(std::lround(counts)) +
-                                      " beams per revolution, the rig profile '" +
-                                      spec_.rig.name + "' has azimuth_counts_per_rev " +
-                                      std::to_string(spec_.rig.azimuth_counts_per_rev));
+    const double rig_step_deg = spec_.rig.azimuth_span_deg / spec_.rig.azimuth_counts_per_rev;
+    if (std::abs(info_.output_step_deg - rig_step_deg) > kStepToleranceDeg)
+      throw Error::device(name(), "the scanner's angular step is " +
+                                      std::to_string(info_.output_step_deg) + "°, the rig profile '" +
+                                      spec_.rig.name + "' has " + std::to_string(rig_step_deg) +
+                                      "° (azimuth_span_deg / azimuth_counts_per_rev)");
   }
   open_ = true;
 }
@@ -216,14 +217,21 @@ bool SickDevice::take_telegram(const ScanTelegram& t) {
     return true;
   }
   const RigProfile& rig = spec_.rig;
-  const double counts_step_deg = 360.0 / rig.azimuth_counts_per_rev;
-  if (std::abs(dist->step_deg() - counts_step_deg) > 1e-3) {
-    fail("a telegram's angular step " + std::to_string(dist->step_deg()) +
-         "° does not fit the rig profile's " + std::to_string(rig.azimuth_counts_per_rev) +
-         " counts per revolution");
+  const double counts_step_deg = rig.azimuth_span_deg / rig.azimuth_counts_per_rev;
+  const std::size_t n = dist->values.size();
+  // RawE1 of the first beam; the fan must fit the profile's counts 1..N as it is.
+  const long first_count =
+      std::lround((dist->start_angle_deg() - 90.0 - rig.azimuth_offset_deg) / counts_step_deg);
+  if (std::abs(dist->step_deg() - counts_step_deg) > kStepToleranceDeg || first_count < 1 ||
+      first_count + static_cast<long>(n) - 1 > rig.azimuth_counts_per_rev) {
+    fail("a telegram's " + std::to_string(n) + " beams from " +
+         std::to_string(dist->start_angle_deg()) + "° in steps of " +
+         std::to_string(dist->step_deg()) + "° do not fit the rig profile '" + rig.name + "' (" +
+         std::to_string(rig.azimuth_counts_per_rev) + " counts of " +
+         std::to_string(counts_step_deg) + "° from " +
+         std::to_string(rig.azimuth_offset_deg + 90.0 + counts_step_deg) + "° SICK)");
     return false;
   }
-  const std::size_t n = dist->values.size();
   // Telegram counter: every counter skipped is a telegram of beams lost (one gap record).
   if (have_previous_) {
     const auto step = static_cast<std::uint16_t>(t.telegram_counter - previous_counter_);
@@ -254,12 +262,8 @@ bool SickDevice::take_telegram(const ScanTelegram& t) {
     const double mm = dist->values[i] * static_cast<double>(dist->scale) + dist->offset;
     s.range_m = dist->values[i] == 0 ? 0.0 : mm * 1e-3;
     if (dist->values[i] == 0) s.status |= sample_status::kWeakSignal;  // 0 = no echo
-    // RawE1: the beam's angle as a count from the profile's index (90° SICK = straight ahead).
-    const double angle_deg = dist->start_angle_deg() + static_cast<double>(i) * dist->step_deg();
-    long count = std::lround((angle_deg - 90.0 - rig.azimuth_offset_deg) / counts_step_deg);
-    count %= rig.azimuth_counts_per_rev;
-    if (count <= 0) count += rig.azimuth_counts_per_rev;
-    s.raw_e1 = static_cast<std::uint32_t>(count);
+    // RawE1: the beam's place in the profile's fan (SICK's 90° = straight ahead = Q1 0°).
+    s.raw_e1 = static_cast<std::uint32_t>(first_count + static_cast<long>(i));
     // The turntable at the beam's time: constant speed from 0° at the first telegram.
     double table_deg = std::fmod(turntable_deg_per_s_ * time_s, 360.0);
     if (table_deg < 0) table_deg += 360.0;

@@ -51,7 +51,7 @@ class SickDevice final : public Device {
   std::string name() const override;
   const RigProfile& rig() const override { return spec_.rig; }
   /// Connects, logs in and asks what the scanner is; only the connection is required. An output
-  /// range whose angular step does not fit the rig's counts per revolution is Error::device.
+  /// range whose angular step is not the rig's (azimuth_span_deg / counts) is Error::device.
   void open() override;
   /// validate(params, rig); the scanner sets its own sample rate (beams × scan frequency), the
   /// turntable turns at --mirror-speed; the stream ends after the sampling time.
