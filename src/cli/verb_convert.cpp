@@ -155,8 +155,8 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
       "convert",
       "Convert between formats: a raw scan (.hxs, thesis text) to points (.ply .obj .pcd .xyz "
       ".csv, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY or a "
-      "real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV) to the point "
-      "formats");
+      "real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV or CoLa-B "
+      ".pcapng.json) to the point formats");
   sub->add_option("input", args->input, "file to convert (recognised by content)")
       ->required()
       ->check(CLI::ExistingFile);

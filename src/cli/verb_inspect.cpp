@@ -284,7 +284,7 @@ int inspect(const InspectOptions& o) {
     throw Error::input(o.file,
                        "not a file helixscan reads: expected a .hxs recording, the "
                        "thesis' acquisition text, PLY, or a real-sensor scan (3DTK .3d, Ouster "
-                       "pcap with its .json, PCD, SICK scan CSV)");
+                       "pcap with its .json, PCD, SICK scan CSV or CoLa-B .pcapng.json)");
   const nlohmann::json summary = format == io::FileFormat::ply
                                      ? ply_summary(io::read_ply(o.file), o.file)
                                      : text_summary(io::read_thesis_text(o.file, default_rig_profile()), o.file);
@@ -307,7 +307,7 @@ void add_inspect_verb(CLI::App& app, VerbResult& result) {
       "or damaged recording still holds");
   cmd->add_option("FILE", options->file,
                   "recording (.hxs), thesis text, PLY, or a real-sensor scan: 3DTK .3d, Ouster "
-                  "pcap (+ .json), PCD, SICK scan CSV (by content)")
+                  "pcap (+ .json), PCD, SICK scan CSV or CoLa-B .pcapng.json (by content)")
       ->required();
   cmd->add_flag("--json", options->json, "print the description as JSON");
   cmd->callback([&result, options] {

@@ -11,6 +11,7 @@
 #include "io/ouster_reader.hpp"
 #include "io/pcap_reader.hpp"
 #include "io/pcd_reader.hpp"
+#include "io/sensors/sick_pcapng_json_reader.hpp"
 #include "io/sick_csv_reader.hpp"
 #include "io/text_scan.hpp"
 #include "io/uos3d_reader.hpp"
@@ -73,6 +74,7 @@ constexpr struct {
                     {"ouster_pcap", "Ouster libpcap capture"},
                     {"pcd", "PCD point cloud"},
                     {"sick_csv", "SICK scan CSV"},
+                    {"sick_pcapng_json", "SICK CoLa-B capture (sick_scan_xd .pcapng.json)"},
                     {"unknown", "unknown"}};
 static_assert(std::size(kFormatNames) == static_cast<std::size_t>(OrganizedFormat::unknown) + 1);
 
@@ -96,6 +98,7 @@ OrganizedFormat detect_organized_format_bytes(std::string_view head) {
   if (looks_like_pcd(head)) return OrganizedFormat::pcd;
   if (looks_like_uos3d(head)) return OrganizedFormat::uos3d;
   if (looks_like_sick_csv(head)) return OrganizedFormat::sick_csv;
+  if (looks_like_sick_pcapng_json(head)) return OrganizedFormat::sick_pcapng_json;
   return OrganizedFormat::unknown;
 }
 
@@ -122,12 +125,15 @@ Grid read_organized_scan(const std::string& path) {
     }
     case OrganizedFormat::sick_csv:
       return read_sick_csv(path);
+    case OrganizedFormat::sick_pcapng_json:
+      return read_sick_pcapng_json(path);
     case OrganizedFormat::unknown:
       break;
   }
   throw Error::input(path,
                      "not an organized scan helixscan reads (expected a 3DTK .3d scan, an "
-                     "Ouster libpcap capture with its .json, a PCD file or a SICK scan CSV)");
+                     "Ouster libpcap capture with its .json, a PCD file, a SICK scan CSV or a "
+                     "SICK CoLa-B capture .pcapng.json)");
 }
 
 }  // namespace helix::io

@@ -9,13 +9,13 @@
 
 namespace helix::io {
 
-enum class OrganizedFormat { uos3d, ouster_pcap, pcd, sick_csv, unknown };
+enum class OrganizedFormat { uos3d, ouster_pcap, pcd, sick_csv, sick_pcapng_json, unknown };
 
-/// "uos3d", "ouster_pcap", "pcd", "sick_csv", "unknown".
+/// "uos3d", "ouster_pcap", "pcd", "sick_csv", "sick_pcapng_json", "unknown".
 const char* to_string(OrganizedFormat format);
 
-/// By the first bytes: the libpcap magic, a PCD header keyword, the 3DTK "COLS x ROWS" line, or a
-/// SICK scan line. Throws Error::input naming the file when it cannot be read.
+/// By the first bytes: the libpcap magic, a PCD header keyword, the 3DTK "COLS x ROWS" line, a
+/// SICK scan line, or the start of sick_scan_xd's JSON export of a CoLa-B capture. Throws Error::input naming the file when it cannot be read.
 OrganizedFormat detect_organized_format(const std::string& path);
 /// The same on a file's first bytes (up to 64 KiB are looked at).
 OrganizedFormat detect_organized_format_bytes(std::string_view head);

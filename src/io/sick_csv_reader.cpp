@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <vector>
 
 #include "core/error.hpp"
 #include "io/file_util.hpp"
+#include "io/sensors/sick_scan_grid.hpp"
 #include "io/text_scan.hpp"
 
 namespace helix::io {
@@ -14,7 +14,6 @@ namespace helix::io {
 namespace {
 
 constexpr std::int64_t kMaxBeams = 100'000;
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // One ';'-separated line.
 struct Fields {
@@ -125,7 +124,8 @@ bool looks_like_sick_csv(std::string_view head) {
 Grid read_sick_csv_bytes(std::string_view bytes, const std::string& name) {
   const char* p = bytes.data();
   const char* end = p + bytes.size();
-  std::vector<std::uint16_t> ranges_mm, rssi;
+  std::vector<std::uint32_t> ranges_mm;
+  std::vector<std::uint16_t> rssi;
   Header first;
   std::size_t rows = 0;
   std::size_t line = 0;
@@ -166,36 +166,14 @@ Grid read_sick_csv_bytes(std::string_view bytes, const std::string& name) {
   }
   if (rows == 0) throw Error::input(name, "no scan lines (only comments or nothing)");
 
-  const auto cols = static_cast<std::size_t>(first.n);
-  Grid g(rows, cols, /*helix=*/false);
-  g.set_col_step_rad(std::abs(first.step_deg) * kDegToRad);
-  auto range = g.add<double>(channel::kRangeM, 0.0);
-  auto amplitude = g.add<float>(channel::kAmplitude, 0.0f);
-  auto q1 = g.add<double>(channel::kQ1Rad, 0.0);
-  auto x = g.add<double>(channel::kXM, 0.0);
-  g.add<double>(channel::kYM, 0.0);  // the scan plane is our horizontal plane y = 0
-  auto z = g.add<double>(channel::kZM, 0.0);
-  auto valid = g.add<std::uint8_t>(channel::kValid, 0);
-  std::vector<double> cos_q1(cols), sin_q1(cols), angle(cols);
-  for (std::size_t j = 0; j < cols; ++j) {
-    // SICK: 90° straight ahead, angles growing to the left (ROS angle = SICK − 90°, counter-
-    // clockwise from x forward). Ours: Q1 from x (forward) towards z (right), so Q1 = 90° − SICK.
-    angle[j] = (90.0 - (first.start_deg + static_cast<double>(j) * first.step_deg)) * kDegToRad;
-    cos_q1[j] = std::cos(angle[j]);
-    sin_q1[j] = std::sin(angle[j]);
-  }
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    const std::size_t j = k % cols;
-    q1[k] = angle[j];
-    if (ranges_mm[k] == 0) continue;  // no echo
-    const double r = ranges_mm[k] * 1e-3;
-    range[k] = r;
-    amplitude[k] = static_cast<float>(rssi[k]) / 257.0f;  // 65535 → 255
-    x[k] = r * cos_q1[j];
-    z[k] = r * sin_q1[j];
-    valid[k] = 1;
-  }
-  return g;
+  SickScans scans;
+  scans.rows = rows;
+  scans.cols = static_cast<std::size_t>(first.n);
+  scans.start_deg = first.start_deg;
+  scans.step_deg = first.step_deg;
+  scans.ranges_mm = std::move(ranges_mm);
+  scans.rssi = std::move(rssi);
+  return sick_scan_grid(scans);
 }
 
 Grid read_sick_csv(const std::string& path) {

@@ -159,7 +159,7 @@ TEST_F(SickDeviceTest, RefusedScanDataIsFatalAtStart) {
 
 TEST_F(SickDeviceTest, AnUnknownAnswerIsNotFatal) {
   testing::EmulatorScript script;
-  const std::string other = "sRA SCdevicestate \x00\x1f";
+  const std::string other("sRA SCdevicestate \x00\x1f", 20);
   script.replace_answer["FirmwareVersion"] = {other.begin(), other.end()};
   testing::SickEmulator emu(conversation_, script);
   auto dev = device(emu);
@@ -176,7 +176,7 @@ TEST_F(SickDeviceTest, AnUnknownAnswerIsNotFatal) {
 TEST_F(SickDeviceTest, AnOutputRangeThatDoesNotFitTheRigIsRefused) {
   testing::SickEmulator emu(conversation_);
   RigProfile rig = resolve_rig_profile("sick-turntable");
-  rig.azimuth_span_deg = 0.5 * rig.azimuth_counts_per_rev;  // 0.5° beams
+  rig.azimuth_span_deg = 0.25 * rig.azimuth_counts_per_rev;  // 0.25° beams
   SickDevice dev(parse_sick_spec(emu.spec().substr(5), rig));
   try {
     dev.open();

@@ -14,3 +14,4 @@ helix_test(test_real_pcd SOURCES test_real_pcd.cpp LIBS helix_io Eigen3::Eigen l
 helix_test(test_real_sick SOURCES test_real_sick.cpp LIBS helix_io Eigen3::Eigen)
 helix_test(test_real_organized_scan SOURCES test_real_organized_scan.cpp LIBS helix_io Eigen3::Eigen)
 helix_test(test_uos3d_pose SOURCES test_uos3d_pose.cpp LIBS helix_io Eigen3::Eigen)
+helix_test(test_sick_pcapng_json SOURCES test_sick_pcapng_json.cpp LIBS helix_io nlohmann_json::nlohmann_json)
