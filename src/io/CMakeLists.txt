@@ -30,6 +30,10 @@ helix_library(io
     pcd_reader.cpp
     pcd_grid.cpp
     sick_csv_reader.cpp
+    sensors/sick_scan_grid.cpp
+    sensors/sick_cola_frame.cpp
+    sensors/sick_scan_telegram.cpp
+    sensors/sick_pcapng_json_reader.cpp
     organized_scan.cpp
     organized_summary.cpp
   PUBLIC_DEPS helix_core

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "device/sick/cola_frame.hpp"
+#include "io/sensors/sick_cola_frame.hpp"
 
 namespace helix::sick::testing {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "device/sick/cola_frame.hpp"
-#include "device/sick/scan_telegram.hpp"
+#include "io/sensors/sick_cola_frame.hpp"
+#include "io/sensors/sick_scan_telegram.hpp"
 #include "device/sick/sick_spec.hpp"
 #include "device/sick_fixture.hpp"
 #include "core/error.hpp"

@@ -82,7 +82,8 @@ TEST(SickPcapngJson, TheSharedCaptureIsTheGridOfItsDecodedCsv) {
   EXPECT_EQ(a.cols(), b.cols());
   EXPECT_EQ(a.col_step_rad(), b.col_step_rad());
   EXPECT_EQ(a.channel_names(), b.channel_names());
-  for (const char* c : {channel::kRangeM, channel::kQ1Rad, channel::kXM, channel::kYM, channel::kZM}) {
+  for (const std::string_view c :
+       {channel::kRangeM, channel::kQ1Rad, channel::kXM, channel::kYM, channel::kZM}) {
     const auto x = a.get<double>(c), y = b.get<double>(c);
     ASSERT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end())) << c;
   }

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "device/sick/cola_frame.hpp"
+#include "io/sensors/sick_cola_frame.hpp"
 
 namespace helix::sick {
 

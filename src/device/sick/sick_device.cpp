@@ -91,9 +91,9 @@ void SickDevice::open() {
   if (const Answer a = optional(command("sRN", "LMPoutputRange"));
       a.kind == Answer::Kind::ok && a.arguments.size() >= 14) {
     info_.has_output_range = true;
-    info_.output_step_deg = be32(a.arguments, 2) * 1e-4;
-    info_.output_start_deg = static_cast<std::int32_t>(be32(a.arguments, 6)) * 1e-4;
-    info_.output_stop_deg = static_cast<std::int32_t>(be32(a.arguments, 10)) * 1e-4;
+    info_.output_step_deg = be32(a.arguments, 2) / 1e4;
+    info_.output_start_deg = static_cast<std::int32_t>(be32(a.arguments, 6)) / 1e4;
+    info_.output_stop_deg = static_cast<std::int32_t>(be32(a.arguments, 10)) / 1e4;
     const double rig_step_deg = spec_.rig.azimuth_span_deg / spec_.rig.azimuth_counts_per_rev;
     if (std::abs(info_.output_step_deg - rig_step_deg) > kStepToleranceDeg)
       throw Error::device(name(), "the scanner's angular step is " +

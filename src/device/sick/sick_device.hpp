@@ -15,7 +15,7 @@
 #include "device/hsif/sample_buffer.hpp"
 #include "device/hsif/sample_filter.hpp"
 #include "device/sick/cola_client.hpp"
-#include "device/sick/scan_telegram.hpp"
+#include "io/sensors/sick_scan_telegram.hpp"
 #include "device/sick/sick_spec.hpp"
 
 namespace helix::sick {

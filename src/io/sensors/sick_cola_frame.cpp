@@ -1,4 +1,4 @@
-#include "device/sick/cola_frame.hpp"
+#include "io/sensors/sick_cola_frame.hpp"
 
 #include <algorithm>
 #include <array>

@@ -20,8 +20,9 @@ struct ScanChannel {
   std::uint16_t step_1e4_deg = 0;        ///< angle between values, 1/10000°
   std::vector<std::uint16_t> values;
 
-  double start_angle_deg() const { return start_angle_1e4_deg * 1e-4; }
-  double step_deg() const { return step_1e4_deg * 1e-4; }
+  // Divided, not multiplied by 1e-4: the nearest double to the decimal SICK states (0.3333).
+  double start_angle_deg() const { return start_angle_1e4_deg / 1e4; }
+  double step_deg() const { return step_1e4_deg / 1e4; }
 };
 
 struct ScanTelegram {
@@ -38,7 +39,7 @@ struct ScanTelegram {
   std::vector<ScanChannel> channels16;
   std::vector<ScanChannel> channels8;
 
-  double scan_frequency_hz() const { return scan_frequency_1e2_hz * 1e-2; }
+  double scan_frequency_hz() const { return scan_frequency_1e2_hz / 100.0; }
   /// The channel of that name (16- or 8-bit), or nullptr.
   const ScanChannel* channel(const std::string& name) const;
 };

@@ -1,4 +1,4 @@
-#include "device/sick/scan_telegram.hpp"
+#include "io/sensors/sick_scan_telegram.hpp"
 
 #include <algorithm>
 #include <bit>
