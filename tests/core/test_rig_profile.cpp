@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/beam_geometry.hpp"
 #include "core/rig_profile.hpp"
 
 namespace helix {
@@ -76,6 +78,55 @@ TEST(RigProfile, LoadsFromFileAndReportsBadJsonWithOffset) {
   }
   EXPECT_THROW(load_rig_profile(path + ".missing"), Error);
   std::remove(path.c_str());
+}
+
+TEST(RigProfile, SickTurntableIsATiM781SFanOnATurntable) {
+  const RigProfile rig = resolve_rig_profile("sick-turntable");
+  EXPECT_EQ(rig.name, "sick-turntable");
+  EXPECT_TRUE(is_turntable(rig));
+  EXPECT_FALSE(is_turntable(default_rig_profile()));
+  EXPECT_EQ(rig.azimuth_counts_per_rev, 811);
+  EXPECT_NO_THROW(validate(rig, "sick-turntable"));
+  // Eq. 3.21 over the fan: RawE1 1 is −135° from straight ahead, 811 is +135°, 1/3° apart.
+  const BeamGeometry g(rig);
+  EXPECT_NEAR(g.q1_rad(1) * 180.0 / 3.14159265358979323846, -135.0, 1e-9);
+  EXPECT_NEAR(g.q1_rad(811) * 180.0 / 3.14159265358979323846, 135.0, 1e-9);
+  EXPECT_NEAR((g.q1_rad(2) - g.q1_rad(1)) * 180.0 / 3.14159265358979323846, 1.0 / 3.0, 1e-12);
+  // The helical rig's Q1 is unchanged: RawE1 × 360 / 6152.
+  EXPECT_DOUBLE_EQ(BeamGeometry(default_rig_profile()).q1_rad(1538),
+                   1538.0 * 360.0 / 6152.0 * 3.14159265358979323846 / 180.0);
+  // A JSON profile round-trips the new keys.
+  const RigProfile back = rig_profile_from_json(to_json(rig), "json");
+  EXPECT_EQ(back.geometry, "turntable");
+  EXPECT_DOUBLE_EQ(back.azimuth_span_deg, rig.azimuth_span_deg);
+}
+
+TEST(RigProfile, TurntableGeometryTakesTheFastAngleAsElevation) {
+  const double d = 3.14159265358979323846 / 180.0;
+  double x, y, z;
+  // Helical: Q1 azimuth, Q2 elevation (Eqs. 3.22–3.24).
+  BeamGeometry(default_rig_profile()).point_m(2.0, 90.0 * d, 30.0 * d, x, y, z);
+  EXPECT_NEAR(x, 0.0, 1e-12);
+  EXPECT_NEAR(y, 1.0, 1e-12);
+  EXPECT_NEAR(z, 2.0 * std::cos(30.0 * d), 1e-12);
+  // Turntable: a beam 30° up in a plane turned 90° by the table.
+  BeamGeometry(sick_turntable_rig_profile()).point_m(2.0, 30.0 * d, 90.0 * d, x, y, z);
+  EXPECT_NEAR(x, 0.0, 1e-12);
+  EXPECT_NEAR(y, 1.0, 1e-12);
+  EXPECT_NEAR(z, 2.0 * std::cos(30.0 * d), 1e-12);
+  // Straight up whatever the table's angle.
+  BeamGeometry(sick_turntable_rig_profile()).point_m(1.0, 90.0 * d, 123.0 * d, x, y, z);
+  EXPECT_NEAR(y, 1.0, 1e-12);
+}
+
+TEST(RigProfile, UnknownGeometryIsRefused) {
+  try {
+    rig_profile_from_json(nlohmann::json::parse(R"({"geometry": "spiral"})"), "r.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::input);
+    EXPECT_NE(std::string(e.what()).find("helical or turntable"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
