@@ -115,6 +115,22 @@ TEST_F(SickCli, ADroppedConnectionIsExit4WithAValidRecording) {
   EXPECT_EQ(i.exit_code, 0) << i.err;
 }
 
+TEST_F(SickCli, MeasureTakesTheScannerToo) {
+  sick::testing::SickEmulator emu(conversation_);
+  const CliRun r = helixscan("measure max-range --device " + emu.spec() + " --window 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("device"), emu.spec());
+  // The capture's farthest echo is 2.983 m; the measurement takes the first second of it.
+  EXPECT_GT(j.at("max_range_m").get<double>(), 1.0);
+  EXPECT_LE(j.at("max_range_m").get<double>(), 2.983);
+  // The scanner reports no temperature: the warm-up check is refused, not guessed.
+  sick::testing::SickEmulator again(conversation_);
+  const CliRun t = helixscan("measure temperature --device " + again.spec());
+  EXPECT_EQ(t.exit_code, 4) << t.err;
+  EXPECT_NE(t.err.find("no sensor temperature"), std::string::npos) << t.err;
+}
+
 TEST_F(SickCli, NoScannerIsExit4AndNoRecording) {
   int port = 0;
   {
