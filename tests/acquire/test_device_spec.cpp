@@ -67,5 +67,31 @@ TEST(DeviceSpec, ReplayOpensRecordingsAndRejectsBadFiles) {
   EXPECT_TRUE(listed);
 }
 
+TEST(DeviceSpec, SickNamesTheScannerAndTakesTheTurntableRig) {
+  DeviceRequest r;
+  r.spec = "sick:192.0.2.7";  // constructed, not opened: nothing is connected to
+  auto dev = make_device(r);
+  EXPECT_EQ(dev->name(), "sick:192.0.2.7:2112");
+  EXPECT_EQ(dev->rig().name, "sick-turntable");
+  r.spec = "sick:192.0.2.7:2111?timeout_ms=100";
+  r.rig = "ar4000-helical";
+  dev = make_device(r);
+  EXPECT_EQ(dev->name(), "sick:192.0.2.7:2111");
+  EXPECT_EQ(dev->rig().name, "ar4000-helical");
+  for (const char* bad : {"sick:", "sick:host:99999", "sick:host?speed=3"}) {
+    r.spec = bad;
+    try {
+      make_device(r);
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.exit_code(), 2) << bad;
+      EXPECT_NE(std::string(e.what()).find("--device"), std::string::npos) << e.what();
+    }
+  }
+  bool listed = false;
+  for (const auto& d : device_drivers()) listed = listed || d.rfind("sick:HOST[:PORT]", 0) == 0;
+  EXPECT_TRUE(listed);
+}
+
 }  // namespace
 }  // namespace helix::acquire
