@@ -149,14 +149,16 @@ void SickDevice::fail(const std::string& why) {
 
 void SickDevice::run_stream() {
   bool more = true;
+  std::string why;
+  // Silence is the time since the last scan telegram: answers and other events do not count.
+  auto last_telegram = std::chrono::steady_clock::now();
   while (more && !stop_requested_.load()) {
-    // Short reads so a stop is seen promptly; the scanner's silence is measured across them.
-    const auto silent_since = std::chrono::steady_clock::now();
+    // Short reads so a stop is seen promptly.
     ReadResult r = ReadResult::timeout;
     while (!stop_requested_.load()) {
       r = client_.read_frame(milliseconds(50));
       if (r != ReadResult::timeout) break;
-      if (std::chrono::steady_clock::now() - silent_since >= spec_.timeout) break;
+      if (std::chrono::steady_clock::now() - last_telegram >= spec_.timeout) break;
     }
     if (stop_requested_.load()) break;
     switch (r) {
@@ -167,7 +169,6 @@ void SickDevice::run_stream() {
           ++counters_.other_frames;
           break;
         }
-        std::string why;
         if (!decode_scan_telegram(p, telegram_, why)) {
           // Its beams are counted as lost when the next telegram's counter shows the skip.
           std::lock_guard lock(mutex_);
@@ -175,6 +176,7 @@ void SickDevice::run_stream() {
           break;
         }
         more = take_telegram(telegram_);
+        last_telegram = std::chrono::steady_clock::now();
         break;
       }
       case ReadResult::bad_checksum: {
@@ -194,10 +196,12 @@ void SickDevice::run_stream() {
                  : "the connection ended");
         more = false;
         break;
-      case ReadResult::too_long: fail("a frame longer than any scan telegram: the stream is garbled");
+      case ReadResult::too_long:
+        fail("a frame longer than any scan telegram: the stream is garbled");
         more = false;
         break;
-      case ReadResult::failed: fail("reading failed: " + client_.last_error());
+      case ReadResult::failed:
+        fail("reading failed: " + client_.last_error());
         more = false;
         break;
     }
