@@ -10,7 +10,7 @@
 
 #include "cli/cli_run.hpp"
 #include "device/sick_fixture.hpp"
-#include "io/hxs_reader.hpp"
+#include "io/hxs/hxs_reader.hpp"
 
 namespace helix {
 namespace {

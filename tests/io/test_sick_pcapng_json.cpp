@@ -10,10 +10,10 @@
 
 #include "io/format_detect.hpp"
 #include "io/io_test_util.hpp"
-#include "io/organized_scan.hpp"
+#include "io/sensors/organized_scan.hpp"
 #include "io/sensors/sick_cola_frame.hpp"
 #include "io/sensors/sick_pcapng_json_reader.hpp"
-#include "io/sick_csv_reader.hpp"
+#include "io/sensors/sick_csv_reader.hpp"
 #include "shared_data.hpp"
 
 namespace helix::io {

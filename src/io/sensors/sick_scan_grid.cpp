@@ -1,12 +1,12 @@
 #include "io/sensors/sick_scan_grid.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "core/angles.hpp"
 
 namespace helix::io {
 
 Grid sick_scan_grid(const SickScans& s) {
-  constexpr double kDegToRad = std::numbers::pi / 180.0;
   const std::size_t cols = s.cols;
   Grid g(s.rows, cols, /*helix=*/false);
   g.set_col_step_rad(std::abs(s.step_deg) * kDegToRad);
