@@ -173,13 +173,13 @@ void add_convert_verb(CLI::App& app, VerbResult& result) {
       "convert",
       "Convert between formats: a raw scan (.hxs, thesis text) to points (.ply .obj .pcd .xyz "
       ".csv .las, through preprocessing), to thesis text (.txt) or to a recording (.hxs); a PLY or "
-      "a real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV) to the point "
-      "formats (LAS 1.4 from a scan only)");
+      "a real-sensor scan (3DTK .3d, Ouster pcap + .json, PCD, SICK scan CSV or CoLa-B "
+      ".pcapng.json) to the point formats (LAS 1.4 from a scan only)");
   sub->add_option("input", args->input, "file to convert (recognised by content)")
       ->required();  // a missing one is the reader's exit 3 (docs/errors.md), not usage
   sub->add_option("-o,--output", args->output, "output file; its extension picks the format")
       ->required();
-  sub->add_option("--rig", args->rig, "rig profile: ar4000-helical or a JSON file");
+  sub->add_option("--rig", args->rig, "rig profile: ar4000-helical, sick-turntable or a JSON file");
   sub->add_flag("--preprocessed", args->preprocessed,
                 "with a .txt output: the preprocessed text (order, x, y, z mm, amplitude) instead "
                 "of the acquisition text");

@@ -238,7 +238,7 @@ void add_inspect_verb(CLI::App& app, VerbResult& result) {
       "or damaged recording still holds");
   cmd->add_option("FILE", options->file,
                   "recording (.hxs), thesis text, PLY, or a real-sensor scan: 3DTK .3d, Ouster "
-                  "pcap (+ .json), PCD, SICK scan CSV (by content)")
+                  "pcap (+ .json), PCD, SICK scan CSV or CoLa-B .pcapng.json (by content)")
       ->required();
   cmd->add_flag("--json", options->json, "print the description as JSON");
   add_param_flags(*cmd, options->ouster, io::OusterReadOptions::params(), "Ouster capture");

@@ -45,7 +45,7 @@ void add_plan_verb(CLI::App& app, VerbResult& result) {
   add_number_flag(*cmd, a->request.resolution_range_m,
                   {"range_m", "range", "m", "", ParamKind::real, 0, 1000, {}, true},
                   "range at which to state the resolution (not given: --max-range)");
-  cmd->add_option("--rig", a->rig, "rig profile: ar4000-helical (built in) or a JSON file");
+  cmd->add_option("--rig", a->rig, "rig profile: ar4000-helical or sick-turntable (built in) or a JSON file");
   cmd->add_flag("--json", a->json, "print the plan as JSON");
   cmd->callback([&result, a, cmd] {
     result.exit_code = run_verb("plan", [&] {

@@ -10,9 +10,17 @@ namespace helix {
 
 struct RigProfile {
   std::string name = "ar4000-helical";
+  /// How the two axes make a point (Eqs. 3.22–3.24). "helical": the fast axis turns the beam in
+  /// azimuth (Q1) and the slow one lifts it (Q2), the thesis' rig. "turntable": the fast axis is a
+  /// 2D scanner's beams fanning in a vertical plane (Q1 = the beam's elevation in that plane) and
+  /// the slow axis a turntable turning that plane about the vertical (Q2 = its azimuth).
+  std::string geometry = "helical";
 
   // Azimuth axis: scanner head on DC Motor A, belt drive (2.3.2, 2.4).
   int azimuth_counts_per_rev = 6152;  ///< RawE1 = 1..6152 ↔ 0..360°
+  /// The angle RawE1 = 1..N spans: 360° for a head that turns all round; a 2D scanner's fan of N
+  /// beams spans N × its angular step (Eq. 3.21 with span / N for 360 / N).
+  double azimuth_span_deg = 360.0;
   double azimuth_offset_deg = 0.0;    ///< added to Q1 (index pulse to x axis)
 
   // Elevation axis: mirror on DC Motor E with a 2050:1 gearhead.
@@ -72,6 +80,12 @@ double azimuth_peak_count_rate_hz(double mean_speed_deg_s, const RigProfile& rig
 
 /// The built-in default profile `ar4000-helical`.
 RigProfile default_rig_profile();
+/// The built-in profile `sick-turntable`: a SICK TiM781S (811 beams of 1/3° from −135° to +135°
+/// about straight ahead, 0.05–25 m; RawE1 = beam 1..811) on a turntable turning at the mirror
+/// speed.
+RigProfile sick_turntable_rig_profile();
+/// True for `geometry == "turntable"`.
+inline bool is_turntable(const RigProfile& rig) { return rig.geometry == "turntable"; }
 
 /// Cross-field checks beyond each field's range; throws Error(kind) naming the field.
 void validate(const RigProfile& rig, const std::string& where, ErrorKind kind = ErrorKind::usage);
@@ -84,7 +98,8 @@ nlohmann::json to_json(const RigProfile& rig);
 /// Loads a profile file (JSON). Throws Error::input naming the file.
 RigProfile load_rig_profile(const std::string& path);
 
-/// "ar4000-helical" gives the built-in profile; anything else is read as a file path.
+/// "ar4000-helical" and "sick-turntable" give the built-in profiles; anything else is read as a
+/// file path.
 RigProfile resolve_rig_profile(const std::string& name_or_path);
 
 }  // namespace helix

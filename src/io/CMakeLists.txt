@@ -38,6 +38,10 @@ helix_library(io
     sensors/ouster_reader.cpp
     sensors/ouster_profile.cpp
     sensors/sick_csv_reader.cpp
+    sensors/sick_scan_grid.cpp
+    sensors/sick_cola_frame.cpp
+    sensors/sick_scan_telegram.cpp
+    sensors/sick_pcapng_json_reader.cpp
     sensors/organized_scan.cpp
     sensors/organized_summary.cpp
   PUBLIC_DEPS helix_core

@@ -110,7 +110,8 @@ FileFormat detect_format_bytes(std::span<const std::byte> head) {
 std::string unreadable_format_reason(const std::string&) {
   return "unrecognised format: helixscan reads .hxs recordings and the thesis' acquisition text "
          "(raw helix scans), PLY point clouds, and the real-sensor scans 3DTK .3d, PCD, Ouster "
-         "libpcap capture (with its .json) and SICK scan CSV, recognised by content";
+         "pcap/pcapng capture (with its .json), SICK scan CSV and SICK CoLa-B .pcapng.json, "
+         "recognised by content";
 }
 
 FileFormat detect_format(const std::string& path) {

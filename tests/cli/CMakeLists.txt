@@ -28,3 +28,8 @@ helix_test(test_las_cli SOURCES test_las_cli.cpp LIBS helix_io nlohmann_json::nl
 target_compile_definitions(test_las_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>"
   HELIX_NODE="${HELIX_NODE}")
 add_dependencies(test_las_cli helixscan)
+# `acquire --device sick:` against the emulator of the shared TiM781S conversation.
+helix_test(test_sick_cli SOURCES test_sick_cli.cpp ${PROJECT_SOURCE_DIR}/tests/device/sick_emulator.cpp
+  LIBS helix_io helix_sick nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sick_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_sick_cli helixscan)
