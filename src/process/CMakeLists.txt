@@ -1,6 +1,7 @@
 helix_library(process
   SOURCES
     preprocess.cpp
+    preprocess/range_filter.cpp
     sample_stream.cpp
     report.cpp
     resolution.cpp
@@ -12,6 +13,8 @@ helix_library(process
     inlier_parts.cpp
     segment.cpp
     triangulate.cpp
+    mesh/scan_scale.cpp
+    mesh/manifold.cpp
     sharp_edges.cpp
     line_fit.cpp
     mixed_pixels.cpp

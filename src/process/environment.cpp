@@ -194,6 +194,7 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
   const std::size_t min_piece = static_cast<std::size_t>(o.min_object_points);
 
   CellList candidates;
+  double min_extent_m = o.env_min_extent_m;  // the scale of this scan's environment
   double max_norm_m = 0.0;  // of any candidate's point: bounds how far a refit moves a distance
   std::vector<std::uint8_t> inlier(n, 0);
   // Allocated once for every attempt, and reset only where an attempt's inliers touched them: a
@@ -208,6 +209,14 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     // pass over the whole grid per attempt was a quarter of this stage.
     if (attempt == 0) {
       std::tie(candidates, max_norm_m) = usable_cells(c);
+      // Environment is what is large for this scan: a table-top scene's floor is shorter than a
+      // room's wall. The scan's own extent from an even sample of its usable cells.
+      std::vector<Eigen::Vector3d> sample;
+      const std::size_t stride = std::max<std::size_t>(1, candidates.size() / kExtentSample);
+      for (std::size_t i = 0; i < candidates.size(); i += stride)
+        sample.push_back(c.point(candidates[i]));
+      min_extent_m =
+          std::min(min_extent_m, o.env_extent_fraction * robust_extent_m(sample)[0]);
     } else {
       candidates =
           filter_cells(candidates, [&](std::uint32_t k) { return env[k] < 0 && !tried[k]; });
@@ -308,7 +317,7 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
     InlierParts parts(c, inliers, inlier, uf, part_of, min_piece, tol);
     // Its extent over every kept part: an object before a wall cuts the wall in two.
     const Eigen::Vector2d extent = robust_extent_m(parts.kept_points(kExtentSample));
-    const bool environment = parts.largest_size() >= min_piece && extent[0] >= o.env_min_extent_m;
+    const bool environment = parts.largest_size() >= min_piece && extent[0] >= min_extent_m;
     const auto id = static_cast<std::int32_t>(planes.size());
     for_each_block(blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {

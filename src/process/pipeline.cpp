@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/params_json.hpp"
+#include "process/preprocess/range_filter.hpp"
 
 namespace helix::process {
 
@@ -64,6 +65,16 @@ void with_table(Stage stage, PipelineOptions& o, F&& apply) {
     case Stage::resolution:
       return;  // no options of its own: α follows the triangulate stepsize
   }
+}
+
+bool in_lowest_vertex_order(const Mesh& mesh) {
+  std::uint32_t last = 0;
+  for (const auto& t : mesh.triangles) {
+    const std::uint32_t lowest = std::min({t[0], t[1], t[2]});
+    if (lowest < last) return false;
+    last = lowest;
+  }
+  return true;
 }
 
 class StageTimer {
@@ -203,6 +214,7 @@ PipelineResult run_pipeline(Grid& grid, const PipelineOptions& o,
                             const std::function<void(Stage)>& on_stage_done) {
   validate(o);
   PipelineResult r;
+  r.range_filtered = filter_range(grid, o.preprocess.min_range_m, o.preprocess.max_range_m);
   StageTimer timed(r, on_stage_done);
   const int stepsize = o.triangulate.stepsize;
   // Noise compares each point with its immediate neighbours, so it gets the resolutions of
@@ -226,8 +238,11 @@ PipelineResult run_pipeline(Grid& grid, const PipelineOptions& o,
     timed(Stage::sharp_features, [&] {
       // triangulate's mesh, where only grid neighbours share edges (MeshKind::grid) unless one
       // step spans a whole row.
+      // Cells welded into one vertex (scan thresholds) break the grid order.
       const MeshKind kind =
-          static_cast<std::size_t>(stepsize) < grid.cols() ? MeshKind::grid : MeshKind::general;
+          static_cast<std::size_t>(stepsize) < grid.cols() && in_lowest_vertex_order(*r.mesh)
+              ? MeshKind::grid
+              : MeshKind::general;
       mark_sharp_features(*r.mesh, o.sharp_features.angle_rad, kind);
     });
   if (o.runs(Stage::line_fit)) {

@@ -21,6 +21,10 @@ const ParamTable<PreprocessOptions>& PreprocessOptions::params() {
     t.integer("max_reported_jumps", "max-reported-jumps", "",
               &PreprocessOptions::max_reported_jumps, 0, 1e6,
               "how many jump positions the report lists");
+    t.real("min_range_m", "min-range", "m", &PreprocessOptions::min_range_m, 0, 1e4,
+           "points nearer than this are filtered out (no point), for every input");
+    t.real("max_range_m", "max-range", "m", &PreprocessOptions::max_range_m, 0, 1e4,
+           "points farther than this are filtered out (0 = no maximum), for every input");
     return t;
   }();
   return table;

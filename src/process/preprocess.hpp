@@ -19,6 +19,11 @@ namespace helix::process {
 
 struct PreprocessOptions {
   int max_reported_jumps = 20;  ///< jump positions kept for the report (the count stays exact)
+  /// The range filter (process/preprocess/range_filter.hpp), applied by run_pipeline to every
+  /// grid, organized scans too. 0.15 m: nearer returns are the scanner's own mount or robot
+  /// (Kurt3D's body at 10 cm), never a scene the supported sensors resolve.
+  double min_range_m = 0.15;
+  double max_range_m = 0;  ///< 0 = no maximum
 
   static const ParamTable<PreprocessOptions>& params();
 };

@@ -34,6 +34,9 @@ const ParamTable<SegmentOptions>& SegmentOptions::params() {
     t.real("env_min_extent_m", "env-min-extent", "m", &O::env_min_extent_m, 0.01, 1e4,
            "a plane at least this long (1-99 % extent of its largest connected part) is "
            "environment");
+    t.real("env_extent_fraction", "env-extent-fraction", "", &O::env_extent_fraction, 0.01, 1.0,
+           "... or at least this fraction of the scan's own extent (1-99 %), when that is less "
+           "(a table-top scene)");
     t.real("env_tolerance_m", "env-tolerance", "m", &O::env_tolerance_m, 1e-4, 10.0,
            "points this close to an environment plane belong to it");
     t.real("plane_rms_fraction", "plane-rms-fraction", "", &O::plane_rms_fraction, 0.0, 1.0,
@@ -59,7 +62,8 @@ constexpr MethodKeys kMethodKeys[] = {{"constant", {"threshold_m", ""}},
                                       {"abd", {"sigma_r_m", "lambda_deg"}}};
 // Keys of every method.
 constexpr std::string_view kCommonKeys[] = {"min_object_points",  "env_max_planes",
-                                            "env_min_extent_m",   "env_tolerance_m",
+                                            "env_min_extent_m",   "env_extent_fraction",
+                                            "env_tolerance_m",
                                             "plane_rms_fraction", "seed"};
 constexpr std::string_view kMethodSpecificKeys[] = {"threshold_m", "c0_m",       "beta_deg",
                                                     "lee_ratio",   "lambda_deg", "sigma_r_m"};

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "process/fixed_blocks.hpp"
+#include "process/mesh/manifold.hpp"
+#include "process/mesh/scan_scale.hpp"
 
 namespace helix::process {
 
@@ -16,6 +18,14 @@ const ParamTable<TriangulateOptions>& TriangulateOptions::params() {
     ParamTable<TriangulateOptions> t("triangulate");
     t.integer("stepsize", "stepsize", "", &TriangulateOptions::stepsize, 1, 1e6,
               "use every s-th point of a tour as a vertex (3.3.2.4; the thesis used 50 and 100)");
+    t.choice("thresholds", "thresholds", &TriangulateOptions::thresholds, {"scan", "thesis"},
+             "edge thresholds: scan = from the scan's own beam spacing, incidence and range "
+             "noise; thesis = Eqs. 3.32-3.34 with horconst/verconst/diaconst");
+    t.real("max_incidence_deg", "max-incidence", "deg", &TriangulateOptions::max_incidence_deg, 1,
+           89, "scan thresholds: surfaces seen up to this angle from head-on are meshed");
+    t.real("noise_sigmas", "noise-sigmas", "", &TriangulateOptions::noise_sigmas, 0, 100,
+           "scan thresholds: a range step within this many noise sigmas (of a difference of two "
+           "readings) is a surface, not a jump");
     t.real("horconst", "horconst", "", &TriangulateOptions::horconst, 0, 1e6,
            "horizontal threshold constant (Eq. 3.32)");
     t.real("verconst", "verconst", "", &TriangulateOptions::verconst, 0, 1e6,
@@ -98,6 +108,33 @@ constexpr std::uint8_t kUsed = 4;   ///< the cell is a vertex
 // short enough: each is a side of two quads' triangles, so it is tested once, not twice.
 constexpr std::uint8_t kEdgeRight = 1;
 constexpr std::uint8_t kEdgeDown = 2;
+// Scan thresholds: the edge joins two cells on one beam within the noise — one point.
+constexpr std::uint8_t kSameRight = 4;
+constexpr std::uint8_t kSameDown = 8;
+
+/// Scan thresholds: the noise allowance is at most this many beam spacings (r·δ).
+constexpr double kNoiseSpacings = 4;
+
+/// The edge test of thresholds "scan" (see triangulate()).
+struct ScanRule {
+  bool on = false;
+  double tan_max_incidence = 0;
+  double allowance_m = 0;    ///< noise_sigmas · √2 · σ
+  double same_beam_rad = 0;  ///< beams closer than this are one
+};
+
+ScanRule scan_rule(const Grid& grid, const Inputs& in, const TriangulateOptions& o) {
+  ScanRule r;
+  if (o.thresholds != "scan") return r;
+  const ScanScale scale = measure_scan_scale(grid, in.range, in.noisy);
+  r.on = true;
+  r.tan_max_incidence = std::tan(o.max_incidence_deg * std::numbers::pi / 180);
+  r.allowance_m = o.noise_sigmas * std::numbers::sqrt2 * scale.range_noise_m;
+  double step = std::min(scale.row_beam_step_rad, scale.column_beam_step_rad);
+  if (!(step > 0)) step = std::max(scale.row_beam_step_rad, scale.column_beam_step_rad);
+  r.same_beam_rad = 0.1 * step;
+  return r;
+}
 
 /// The cells of one grid cell's two triangles.
 struct Quad {
@@ -109,10 +146,11 @@ struct Quad {
 class RowMesher {
  public:
   RowMesher(const Grid& g, const Inputs& in, const std::vector<RowFactors>& f, std::size_t s,
-            double min_edge_angle_rad)
+            double min_edge_angle_rad, const ScanRule& scan)
       : g_(g),
         in_(in),
         f_(f),
+        scan_(scan),
         s_(s),
         cols_(g.cols()),
         size_(g.size()),
@@ -127,8 +165,8 @@ class RowMesher {
         const Quad q = quad(i, j);
         std::uint8_t e = 0;
         if (usable(q.k)) {
-          if (q.kr != npos && usable(q.kr) && edge(q.k, q.kr, f_[i].h)) e |= kEdgeRight;
-          if (i + 1 < rows && usable(q.kd) && edge(q.k, q.kd, f_[i].v)) e |= kEdgeDown;
+          if (q.kr != npos && usable(q.kr)) e |= edge_flags(q.k, q.kr, f_[i].h, kEdgeRight, kSameRight);
+          if (i + 1 < rows && usable(q.kd)) e |= edge_flags(q.k, q.kd, f_[i].v, kEdgeDown, kSameDown);
         }
         short_edges[q.k] = e;
       }
@@ -147,6 +185,9 @@ class RowMesher {
       }
     return n;
   }
+
+  /// The horizontal neighbour of sampled cell (i, j) (npos when none).
+  std::size_t right(std::size_t i, std::size_t j) const { return quad(i, j).kr; }
 
   /// Marks the cells the triangles of cell (i, j) use.
   void mark(std::size_t i, std::size_t j, std::uint8_t* code) const {
@@ -188,6 +229,36 @@ class RowMesher {
 
   bool usable(std::size_t k) const { return in_.valid[k] && (in_.noisy.empty() || !in_.noisy[k]); }
 
+  std::uint8_t edge_flags(std::size_t a, std::size_t b, double factor, std::uint8_t kept,
+                          std::uint8_t same) const {
+    if (!scan_.on) return edge(a, b, factor) ? kept : 0;
+    const int e = scan_edge(a, b);
+    return e == 0 ? 0 : e == 1 ? kept : static_cast<std::uint8_t>(kept | same);
+  }
+
+  // Scan thresholds: 0 = no edge, 1 = an edge, 2 = the two cells are one point. Along the beams
+  // a surface at incidence φ changes range by about r·δ·tan φ between beams δ apart; a depth
+  // jump changes it by more, whatever the beam spacing.
+  int scan_edge(std::size_t a, std::size_t b) const {
+    const double ax = in_.x[a], ay = in_.y[a], az = in_.z[a];
+    const double bx = in_.x[b], by = in_.y[b], bz = in_.z[b];
+    const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    const double beam_rad =
+        std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+    const double ra = std::sqrt(ax * ax + ay * ay + az * az);
+    const double rb = std::sqrt(bx * bx + by * by + bz * bz);
+    const double step_m = std::abs(ra - rb);
+    if (!(beam_rad > scan_.same_beam_rad)) return step_m <= scan_.allowance_m ? 2 : 0;
+    // The surface's change and the noise's are independent: they add in quadrature. The noise's
+    // share is at most kNoiseSpacings beam spacings (r·δ): where the beams are far closer than
+    // the noise (near a tilting scanner's axis) it would otherwise let needles along the beam
+    // through — noise may steepen the accepted incidence to ~80° (atan √(3.73² + 4²)), no more.
+    const double spacing_m = std::min(ra, rb) * beam_rad;
+    const double surface_m = scan_.tan_max_incidence * spacing_m;
+    const double noise_m = std::min(scan_.allowance_m, kNoiseSpacings * spacing_m);
+    return step_m * step_m <= surface_m * surface_m + noise_m * noise_m;
+  }
+
   // Eqs. 3.32–3.34: the threshold grows with the range of the edge's first point. Beyond the
   // thesis, an edge within min_edge_angle of the beam (through its midpoint) runs along the line of
   // sight: a depth jump, or a surface at such grazing incidence that its points are unreliable —
@@ -206,7 +277,9 @@ class RowMesher {
   // lower: k–kd (k's down), kd–kdr (kd's along its row: across the seam too, kd's right
   // neighbour is kdr). Their factors are those of the edge's own first row, as in pass 0.
   std::uint8_t decide(const Quad& q, std::size_t i, const std::uint8_t* short_edges) const {
-    if (q.kdr == npos || !usable(q.k) || !usable(q.kdr) || !edge(q.k, q.kdr, f_[i].d)) return 0;
+    if (q.kdr == npos || !usable(q.k) || !usable(q.kdr) ||
+        !edge_flags(q.k, q.kdr, f_[i].d, kEdgeRight, kSameRight))
+      return 0;
     std::uint8_t c = 0;  // the diagonal is shared by both triangles
     if (usable(q.kr) && (short_edges[q.k] & kEdgeRight) && (short_edges[q.kr] & kEdgeDown))
       c |= kUpper;
@@ -231,9 +304,39 @@ class RowMesher {
   const Grid& g_;
   const Inputs& in_;
   const std::vector<RowFactors>& f_;
+  const ScanRule scan_;
   const std::size_t s_, cols_, size_;
   const double sin2_min_;  ///< sin² of the least angle between an edge and its beam
 };
+
+/// Scan thresholds: per cell, the first cell of the set of cells that are one point with it
+/// (joined by kSameRight/kSameDown edges), or an empty vector when no two cells are.
+std::vector<std::uint32_t> one_point_cells(const Grid& grid, const RowMesher& mesher, std::size_t s,
+                                           const std::vector<std::uint8_t>& short_edges) {
+  std::vector<std::uint32_t> first;
+  auto root = [&](std::uint32_t a) {
+    while (first[a] != a) a = first[a] = first[first[a]];
+    return a;
+  };
+  auto join = [&](std::size_t a, std::size_t b) {
+    if (first.empty()) {
+      first.resize(grid.size());
+      for (std::size_t k = 0; k < grid.size(); ++k) first[k] = static_cast<std::uint32_t>(k);
+    }
+    const std::uint32_t ra = root(static_cast<std::uint32_t>(a)),
+                        rb = root(static_cast<std::uint32_t>(b));
+    if (ra != rb) first[std::max(ra, rb)] = std::min(ra, rb);
+  };
+  const std::size_t cols = grid.cols();
+  for (std::size_t i = 0; i < grid.rows(); ++i)
+    for (std::size_t j = 0; j < cols; j += s) {
+      const std::size_t k = i * cols + j;
+      if (short_edges[k] & kSameRight) join(k, mesher.right(i, j));
+      if (short_edges[k] & kSameDown) join(k, k + cols);
+    }
+  for (std::uint32_t k = 0; k < first.size(); ++k) first[k] = root(k);
+  return first;
+}
 
 }  // namespace
 
@@ -251,8 +354,9 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
   // Two passes over rows in fixed blocks (parallel with TBB): decide every cell's triangles, then
   // write them at their block's offset — exact sizes, no growing or joining of vectors (fresh
   // pages dominate the cost otherwise), and the same mesh for any thread count.
+  const ScanRule scan = scan_rule(grid, in, options);
   const RowMesher mesher(grid, in, factors, static_cast<std::size_t>(options.stepsize),
-                         options.min_edge_angle_deg * std::numbers::pi / 180);
+                         options.min_edge_angle_deg * std::numbers::pi / 180, scan);
   const std::size_t cols = grid.cols(), s = static_cast<std::size_t>(options.stepsize);
   // Rows of quads (the last grid row has none); at least 2 rows a block, for the marking below.
   FixedBlocks row_blocks = FixedBlocks::of_rows(grid.rows() - 1, cols);
@@ -279,6 +383,14 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
       for (std::size_t i = begin; i < end; ++i)
         for (std::size_t j = 0; j < cols; j += s) mesher.mark(i, j, code.data());
     });
+  const std::vector<std::uint32_t> same = scan.on ? one_point_cells(grid, mesher, s, short_edges)
+                                                 : std::vector<std::uint32_t>{};
+  if (!same.empty())
+    for (std::size_t k = 0; k < grid.size(); ++k)
+      if (same[k] != k && (code[k] & kUsed)) {
+        code[k] &= static_cast<std::uint8_t>(~kUsed);
+        code[same[k]] |= kUsed;
+      }
   // Numbered in fixed blocks of cells (parallel): each block's count, then its vertices from its
   // offset on — the same numbering as one pass in grid order.
   const FixedBlocks cell_blocks{grid.size(), std::size_t{1} << 16};
@@ -304,10 +416,14 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
     }
   });
 
+  if (!same.empty())
+    for (std::size_t k = 0; k < grid.size(); ++k) vertex_of[k] = vertex_of[same[k]];
+
   mesh.triangles.resize(offset.back());
   for_each_block(row_blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
     mesher.write(begin, end, code.data(), vertex_of.data(), mesh.triangles.data() + offset[b]);
   });
+  if (scan.on) make_vertex_manifold(mesh);
   return mesh;
 }
 

@@ -19,8 +19,11 @@ using test::Lattice;
 using test::make_grid;
 using test::reference_resolutions;
 
+// The thesis' rule (Eqs. 3.32–3.34): the tests of this file are about it; the scan thresholds
+// (the default) are tested in test_mesh_scan.cpp.
 TriangulateOptions options(int stepsize, double c = 1.5) {
   TriangulateOptions o;
+  o.thresholds = "thesis";
   o.stepsize = stepsize;
   o.horconst = c;
   o.verconst = c;

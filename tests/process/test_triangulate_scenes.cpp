@@ -100,6 +100,7 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
     // A face at incidence θ spreads its points by α·r / cos θ: the boards at 45° meet at 67.5°
     // incidence (1/cos = 2.6), so horconst 3 (Eq. 3.32); the verticals are unaffected.
     TriangulateOptions o;
+    o.thresholds = "thesis";
     o.stepsize = s;
     o.horconst = 3;
     o.diaconst = 3;
@@ -202,6 +203,7 @@ TEST(RealScans, Kurt3dMeshesNeverBridgeADepthDiscontinuity) {
     mark_noise(g, tour_resolutions(g, 1), NoiseOptions{});
     for (const int s : {1, 2}) {
       TriangulateOptions o;  // the thesis' Fig. 3.36 constants
+      o.thresholds = "thesis";
       o.stepsize = s;
       o.horconst = 1.5;
       o.verconst = 1.2;
