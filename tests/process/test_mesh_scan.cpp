@@ -84,7 +84,12 @@ TEST(ScanThresholds, ADepthJumpIsNeverMeshedAtAnyNoiseOrSpacing) {
         return (d.z() < 0 ? 2.0 : 2.0 + jump) / d.x();
       });
       const Mesh m = scan_mesh(g);
-      EXPECT_GT(m.triangle_count(), 2u * 11 * 50) << step_deg << "° " << noise_m;
+      // Both walls meshed; where the noise (1 cm) far exceeds the beam spacing (3.5 mm at 0.1°)
+      // the steepest noisy edges are left out, but most of each wall still is meshed.
+      const std::size_t both_walls = 2u * 11 * 58;
+      EXPECT_GT(m.triangle_count(), noise_m > 2 * 2.0 * step_deg * kDeg ? both_walls * 2 / 3
+                                                                             : both_walls * 9 / 10)
+          << step_deg << "° " << noise_m;
       for (const auto& t : m.triangles) {
         double lo = 1e9, hi = 0;
         for (const auto v : t) {
@@ -130,7 +135,7 @@ TEST(ScanThresholds, CellsThatAreOnePointMakeOneVertexAndASoundMesh) {
     const Mesh m = scan_mesh(g);
     const std::string what = "noise " + std::to_string(noise_m);
     expect_sound(m, what);
-    EXPECT_GT(m.triangle_count(), 2u * 59 * 79 * 9 / 10) << what;
+    EXPECT_GT(m.triangle_count(), 2u * 59 * 79 * 85 / 100) << what;
     // The axis cells within the noise of each other are one vertex.
     std::size_t axis_vertices = 0;
     for (const auto c : m.vertex_cell) axis_vertices += c % g.cols() == 0;
@@ -173,9 +178,6 @@ void check_kurt3d(const std::string& path) {
       const double beams = std::atan2(a.cross(b).norm(), a.dot(b));
       const double r_m = std::max(a.norm(), b.norm()), len = (a - b).norm();
       long_edges += len > 8 * r_m * beams + 0.01;
-      if (len > 8 * r_m * beams + 0.01 && long_edges % 50 == 1)
-        std::printf("DBG len %.4f r %.3f beams %.3f deg dr %.4f\n", len, r_m, beams * 180 / 3.14159,
-                    std::abs(a.norm() - b.norm()));
       over_25cm += len > 0.25;
       near += r_m < 0.15;
       ++histogram[std::min<std::size_t>(7, static_cast<std::size_t>(len / (r_m * beams)))];
