@@ -68,12 +68,6 @@ void add_demo_verb(CLI::App& app, VerbResult& result) {
   p.callback_threshold_samples = 1000;
   p.vertical_range_deg = 100.0 / 3.0;
   p.sampling_time_s = 10;
-  // The edge constants the thesis meshed its case studies with (Fig. 3.36: 1.5 / 1.2 / 1.5); at
-  // the SPEC's default 1 the horizontal threshold is exactly the chord between neighbouring beams,
-  // so only surfaces facing the sensor would be meshed.
-  d->process.pipeline.triangulate.horconst = 1.5;
-  d->process.pipeline.triangulate.verconst = 1.2;
-  d->process.pipeline.triangulate.diaconst = 1.5;
   CLI::App* cmd = app.add_subcommand(
       "demo",
       "The embedded default: scan a built-in scene on the virtual rig, process it, and write the "

@@ -290,10 +290,10 @@ TEST(PipelineCli, DemoWritesTheMeshAndTheFullReport) {
   for (const char* f : {"scan.hxs", "scan.truth", "preprocessed.txt", "mesh.ply"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   EXPECT_NE(run.out.find("mesh.ply"), std::string::npos) << run.out;
-  // The demo meshes with the thesis' Fig. 3.36 constants (1.5 / 1.2 / 1.5): at the SPEC's default
-  // constants of 1 only the surfaces facing the sensor are meshed, a few times fewer triangles.
+  // The demo meshes with the default (scan) thresholds: with the thesis' rule and its constants
+  // of 1 only the surfaces facing the sensor are meshed, a few times fewer triangles.
   const CliRun ones = helixscan(
-      "demo --scene two-objects --sampling-time 2 --horconst 1 "
+      "demo --scene two-objects --sampling-time 2 --thresholds thesis --horconst 1 "
       "--verconst 1 --diaconst 1 -o " +
       dir + "/ones");
   ASSERT_EQ(ones.exit_code, 0) << ones.err;

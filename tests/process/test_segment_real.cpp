@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "io/organized_scan.hpp"
+#include "process/pipeline.hpp"
 #include "process/segment.hpp"
 #include "shared_data.hpp"
 #include "synthetic_scan.hpp"
@@ -157,6 +158,51 @@ TEST(SegmentPcd, EveryEncodingSegmentsLikeTheGrid) {
     EXPECT_EQ(res.segments, want.segments);
   }
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace helix::process
+
+namespace helix::process {
+namespace {
+
+// The shared stereo table scene (PCL, a table top with a mug seen from ~1 m) at default
+// settings: its extent is about 1.5 m, below the 2 m that makes a room's wall environment, so the
+// scale of the scan itself decides — the large plane (the floor/table the scene stands on) is an
+// environment plane, not part of one "unknown" object.
+TEST(SegmentReal, StereoTableSceneHasItsLargePlaneAsEnvironment) {
+  HELIX_REQUIRE_SHARED(path, "pcl-stereo-table/table_scene_mug_stereo_textured.pcd");
+  Grid g = io::read_organized_scan(path);
+  const PipelineResult r = run_pipeline(g, PipelineOptions{});
+  ASSERT_TRUE(r.segmentation);
+  const auto valid = g.get<std::uint8_t>(channel::kValid);
+  std::size_t usable = 0;
+  for (std::size_t k = 0; k < g.size(); ++k) usable += valid[k];
+  const ObjectInfo* largest = nullptr;
+  for (const auto& ob : r.segmentation->objects)
+    if (ob.environment && (!largest || ob.points > largest->points)) largest = &ob;
+  ASSERT_NE(largest, nullptr) << "no environment plane";
+  EXPECT_EQ(largest->shape, "plane");
+  EXPECT_GT(largest->points * 4, usable) << largest->points << " of " << usable;
+  EXPECT_LT(largest->plane.rms_m, 0.01);
+  std::printf("%s: environment plane of %zu of %zu points, normal (%.3f %.3f %.3f), rms %.1f mm\n",
+              path.c_str(), largest->points, usable, largest->plane.normal.x(),
+              largest->plane.normal.y(), largest->plane.normal.z(), 1000 * largest->plane.rms_m);
+}
+
+// The default segmentation still finds a corridor's walls as environment (the 2 m rule governs a
+// scene of that size) — the Kurt3D tests above; here the scale rule alone on a synthetic room.
+TEST(SegmentReal, ARoomSizedSceneKeepsTheAbsoluteExtentRule) {
+  testing::SynthScene scene;
+  scene.planes = {{{1, 0, 0}, 4.0}, {{0, 1, 0}, -0.6}};
+  Grid g = testing::synth_grid(scene, 60, 120, -30.0, -25.0, 0.5, 0.003);
+  SegmentOptions o;
+  const SegmentResult a = segment(g, o);
+  o.env_extent_fraction = 1.0;  // the scan's extent never lowers the 2 m
+  const SegmentResult b = segment(g, o);
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t i = 0; i < a.objects.size(); ++i)
+    EXPECT_EQ(a.objects[i].environment, b.objects[i].environment);
 }
 
 }  // namespace

@@ -7,11 +7,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <set>
+#include <string>
 
 #include "core/acquisition_params.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
@@ -96,16 +98,34 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
   Grid& g = scan.grid;
   NoiseOptions no;
   mark_noise(g, tour_resolutions(g, 1), no);
+  for (const std::string rule : {"thesis", "scan"})
   for (const int s : {1, 10, 50}) {
-    // A face at incidence θ spreads its points by α·r / cos θ: the boards at 45° meet at 67.5°
-    // incidence (1/cos = 2.6), so horconst 3 (Eq. 3.32); the verticals are unaffected.
+    // The thesis' rule: a face at incidence θ spreads its points by α·r / cos θ: the boards at
+    // 45° meet at 67.5° incidence (1/cos = 2.6), so horconst 3 (Eq. 3.32); the verticals are
+    // unaffected. The scan rule (the default) needs no constant.
     TriangulateOptions o;
-    o.thresholds = "thesis";
     o.stepsize = s;
-    o.horconst = 3;
-    o.diaconst = 3;
-    o.verconst = 1.5;
+    if (rule == "thesis") {
+      o.thresholds = "thesis";
+      o.horconst = 3;
+      o.diaconst = 3;
+      o.verconst = 1.5;
+    }
     const Mesh m = triangulate(g, tour_resolutions(g, s), o);
+    if (rule == "scan" && s == 1) {
+      // A helix scan of a room meshed as surfaces, not strips along each tour: nearly every
+      // cell of the room a vertex, with about two triangles each (across the tours too).
+      const auto valid = g.get<std::uint8_t>(channel::kValid);
+      const auto noisy = g.get<std::uint8_t>(channel::kNoisy);
+      std::size_t room = 0, room_vertices = 0;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        room += valid[k] && !noisy[k] && scan.cell_object[k] == "room";
+      for (const auto c : m.vertex_cell) room_vertices += scan.cell_object[c] == "room";
+      EXPECT_GT(room_vertices * 100, room * 95) << GetParam();
+      EXPECT_GT(m.triangle_count() * 10, room * 17) << GetParam();
+      std::printf("%s scan rule: %zu triangles, %zu of %zu room cells vertices\n", GetParam(),
+                  m.triangle_count(), room_vertices, room);
+    }
     std::map<std::string, std::size_t> on;
     std::size_t across = 0, at_boards = 0;
     for (const auto& t : m.triangles) {
@@ -124,10 +144,10 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
       // legitimately long vertical edges, so this holds at the boards only.)
       if (objects.count("board-a") || objects.count("board-b")) {
         ++at_boards;
-        EXPECT_LT(max_range_jump(g, m, t), 0.5) << GetParam() << " stepsize " << s;
+        EXPECT_LT(max_range_jump(g, m, t), 0.5) << GetParam() << " " << rule << " stepsize " << s;
       }
     }
-    EXPECT_EQ(across, 0u) << GetParam() << " stepsize " << s;
+    EXPECT_EQ(across, 0u) << GetParam() << " " << rule << " stepsize " << s;
     EXPECT_GT(at_boards, 0u);
     EXPECT_GT(on["board-a"], s == 50   ? 2u
                              : s == 10 ? 40u
