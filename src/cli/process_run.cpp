@@ -86,9 +86,16 @@ void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
                "fit a line per object and tour, project the points on it and re-mesh "
                "(mesh-linefit.ply)")
       ->group("Line fitting (3.35-3.41)");
-  each_table([&](const char* group, const auto& table,
-                 auto& opts) { add_param_flags(cmd, opts, table, group, kOwnFlags); },
-             r.pipeline);
+  // A flag the verb already has is its own (the demo's --min-range/--max-range filter the
+  // samples at the device: the same range filter, before processing).
+  each_table(
+      [&](const char* group, const auto& table, auto& opts) {
+        std::set<std::string> skip = kOwnFlags;
+        for (const auto& e : table.entries())
+          if (cmd.get_option_no_throw("--" + e.spec.flag)) skip.insert(e.spec.flag);
+        add_param_flags(cmd, opts, table, group, skip);
+      },
+      r.pipeline);
 }
 
 void note_given_flags(const CLI::App& cmd, ProcessRequest& r) {

@@ -67,9 +67,6 @@ void add_pipeline_sections(nlohmann::ordered_json& report, const PipelineOptions
   nlohmann::ordered_json timing =
       report.contains("timing_ms") ? report["timing_ms"] : nlohmann::ordered_json::object();
   report.erase("timing_ms");
-  report["range_filter"] = {{"min_range_mm", options.preprocess.min_range_m * kMm},
-                            {"max_range_mm", options.preprocess.max_range_m * kMm},
-                            {"filtered_points", r.range_filtered}};
   if (options.runs(Stage::resolution)) report["resolution"] = resolution_section(r.resolution);
   if (r.noise)
     report["noise"] = {{"method", r.noise->method}, {"noisy_points", r.noise->noisy_points}};
