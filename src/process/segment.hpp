@@ -27,7 +27,7 @@ struct SegmentOptions {
   // Environment: planes found in the whole scan whose extent exceeds any object's.
   int env_max_planes = 8;            ///< at most this many environment planes
   double env_min_extent_m = 2.0;     ///< a plane this long (robust 1–99 % extent) is environment
-  double env_extent_fraction = 0.5;  ///< ... or this fraction of the scan's own extent, if less
+  double env_extent_fraction = 0.3;  ///< ... or this fraction of the scan's own extent, if less
   double env_tolerance_m = 0.03;     ///< a point this close to an environment plane belongs to it
   double plane_rms_fraction = 0.02;  ///< shape "plane" when rms ≤ this × the object's width
   int seed = 1;                      ///< RANSAC's random generator

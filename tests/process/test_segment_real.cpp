@@ -167,9 +167,9 @@ namespace helix::process {
 namespace {
 
 // The shared stereo table scene (PCL, a table top with a mug seen from ~1 m) at default
-// settings: its extent is about 1.5 m, below the 2 m that makes a room's wall environment, so the
-// scale of the scan itself decides — the large plane (the floor/table the scene stands on) is an
-// environment plane, not part of one "unknown" object.
+// settings: its extent is about 1.9 m and its table and floor 0.7-0.8 m, below the 2 m that makes
+// a room's wall environment, so the scale of the scan itself decides — the table top and the
+// floor are environment planes, not parts of one "unknown" object.
 TEST(SegmentReal, StereoTableSceneHasItsLargePlaneAsEnvironment) {
   HELIX_REQUIRE_SHARED(path, "pcl-stereo-table/table_scene_mug_stereo_textured.pcd");
   Grid g = io::read_organized_scan(path);
@@ -185,6 +185,11 @@ TEST(SegmentReal, StereoTableSceneHasItsLargePlaneAsEnvironment) {
   EXPECT_EQ(largest->shape, "plane");
   EXPECT_GT(largest->points * 4, usable) << largest->points << " of " << usable;
   EXPECT_LT(largest->plane.rms_m, 0.01);
+  // The floor behind the table (beyond 1.9 m along x) is environment too, not an object.
+  bool floor = false;
+  for (const auto& ob : r.segmentation->objects)
+    floor = floor || (ob.environment && ob.bbox_min_m[0] > 1.9 && ob.points > 20000);
+  EXPECT_TRUE(floor);
   std::printf("%s: environment plane of %zu of %zu points, normal (%.3f %.3f %.3f), rms %.1f mm\n",
               path.c_str(), largest->points, usable, largest->plane.normal.x(),
               largest->plane.normal.y(), largest->plane.normal.z(), 1000 * largest->plane.rms_m);
