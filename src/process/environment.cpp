@@ -215,8 +215,7 @@ std::vector<EnvPlane> find_environment(const Cells& c, const SegmentOptions& o,
       const std::size_t stride = std::max<std::size_t>(1, candidates.size() / kExtentSample);
       for (std::size_t i = 0; i < candidates.size(); i += stride)
         sample.push_back(c.point(candidates[i]));
-      min_extent_m =
-          std::min(min_extent_m, o.env_extent_fraction * robust_extent_m(sample)[0]);
+      min_extent_m = std::min(min_extent_m, o.env_extent_fraction * robust_extent_m(sample)[0]);
     } else {
       candidates =
           filter_cells(candidates, [&](std::uint32_t k) { return env[k] < 0 && !tried[k]; });

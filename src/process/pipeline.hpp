@@ -71,7 +71,7 @@ nlohmann::json pipeline_to_json(const PipelineOptions& options);
 
 /// What the stages found. Absent optionals are stages that did not run.
 struct PipelineResult {
-  std::uint64_t range_filtered = 0;  ///< points the range filter removed (preprocess options)
+  std::uint64_t range_filtered = 0;        ///< points the range filter removed (preprocess options)
   std::vector<TourResolution> resolution;  ///< with triangulate.stepsize (the report's)
   std::optional<NoiseResult> noise;
   std::optional<SegmentResult> segmentation;

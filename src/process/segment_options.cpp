@@ -61,10 +61,13 @@ constexpr MethodKeys kMethodKeys[] = {{"constant", {"threshold_m", ""}},
                                       {"lee", {"lee_ratio", ""}},
                                       {"abd", {"sigma_r_m", "lambda_deg"}}};
 // Keys of every method.
-constexpr std::string_view kCommonKeys[] = {"min_object_points",  "env_max_planes",
-                                            "env_min_extent_m",   "env_extent_fraction",
+constexpr std::string_view kCommonKeys[] = {"min_object_points",
+                                            "env_max_planes",
+                                            "env_min_extent_m",
+                                            "env_extent_fraction",
                                             "env_tolerance_m",
-                                            "plane_rms_fraction", "seed"};
+                                            "plane_rms_fraction",
+                                            "seed"};
 constexpr std::string_view kMethodSpecificKeys[] = {"threshold_m", "c0_m",       "beta_deg",
                                                     "lee_ratio",   "lambda_deg", "sigma_r_m"};
 

@@ -165,8 +165,10 @@ class RowMesher {
         const Quad q = quad(i, j);
         std::uint8_t e = 0;
         if (usable(q.k)) {
-          if (q.kr != npos && usable(q.kr)) e |= edge_flags(q.k, q.kr, f_[i].h, kEdgeRight, kSameRight);
-          if (i + 1 < rows && usable(q.kd)) e |= edge_flags(q.k, q.kd, f_[i].v, kEdgeDown, kSameDown);
+          if (q.kr != npos && usable(q.kr))
+            e |= edge_flags(q.k, q.kr, f_[i].h, kEdgeRight, kSameRight);
+          if (i + 1 < rows && usable(q.kd))
+            e |= edge_flags(q.k, q.kd, f_[i].v, kEdgeDown, kSameDown);
         }
         short_edges[q.k] = e;
       }
@@ -383,8 +385,8 @@ Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
       for (std::size_t i = begin; i < end; ++i)
         for (std::size_t j = 0; j < cols; j += s) mesher.mark(i, j, code.data());
     });
-  const std::vector<std::uint32_t> same = scan.on ? one_point_cells(grid, mesher, s, short_edges)
-                                                 : std::vector<std::uint32_t>{};
+  const std::vector<std::uint32_t> same =
+      scan.on ? one_point_cells(grid, mesher, s, short_edges) : std::vector<std::uint32_t>{};
   if (!same.empty())
     for (std::size_t k = 0; k < grid.size(); ++k)
       if (same[k] != k && (code[k] & kUsed)) {

@@ -22,10 +22,10 @@ struct TriangulateOptions {
   double max_incidence_deg = 75;  ///< scan: steepest surface (angle of normal to beam) meshed
   double noise_sigmas = 3;        ///< scan: range-difference allowance, in σ of a difference
   double horconst = 1;            ///< Eq. 3.32 (the thesis also shows 1.5)
-  double verconst = 1;  ///< Eq. 3.33 (the thesis also shows 1.2)
-  double diaconst = 1;  ///< Eq. 3.34 (the thesis also shows 1.5)
-  /// thesis, beyond the thesis: an edge closer than this to the beam through its midpoint is a depth
-  /// jump (or hopelessly grazing), never meshed. 0 = the thesis' thresholds alone.
+  double verconst = 1;            ///< Eq. 3.33 (the thesis also shows 1.2)
+  double diaconst = 1;            ///< Eq. 3.34 (the thesis also shows 1.5)
+  /// thesis, beyond the thesis: an edge closer than this to the beam through its midpoint is a
+  /// depth jump (or hopelessly grazing), never meshed. 0 = the thesis' thresholds alone.
   double min_edge_angle_deg = 10;
 
   static const ParamTable<TriangulateOptions>& params();
@@ -40,20 +40,21 @@ struct TriangulateOptions {
 /// thresholds "scan": with δ the angle between the beams through a and b, r the nearer one's
 /// range and σ the scan's range noise (measure_scan_scale), the edge is kept when
 /// |r(a) − r(b)|² ≤ (tan(max_incidence) · r · δ)² + min(noise_sigmas · √2 · σ, 4 · r · δ)² — a
-/// surface seen at up to
-/// max_incidence, or a step no larger than the noise; a larger depth jump never is. Cells on one
+/// surface seen at up to max_incidence, or a step no larger than the noise; a larger depth jump
+/// never is. Cells on one
 /// beam (δ below a tenth of the scan's beam step, e.g. a tilting scanner's axis) within that
 /// noise are one point: one vertex (the first cell's position); triangles left with a repeated
 /// vertex or zero area are dropped, and so are all but the largest fan at a vertex whose
-/// triangles would form several (make_vertex_manifold), so the mesh is vertex-manifold.
+/// triangles would form several (make_vertex_manifold), so the mesh is vertex-manifold (a cell
+/// whose triangles were all dropped stays a vertex of none).
 ///
-/// thresholds "thesis": an edge a→b (a the earlier cell) is kept when |a−b| < resolution(tour of a) · range(a) / r̄(tour of a) · const, so
-/// an edge shared by two triangles is judged once, and it makes an angle of at least
-/// min_edge_angle_deg with the beam through its midpoint (a depth jump runs along the beam). `res`
-/// comes from tour_resolutions with the same stepsize; a tour without an entry makes no triangle.
-/// Vertices are the used cells in grid order (Mesh::vertex_cell), triangles wind counter-clockwise
-/// seen from the sensor (origin). Throws Error::usage for invalid options, a tour in `res` outside
-/// the grid, missing x/y/z/valid.
+/// thresholds "thesis": an edge a→b (a the earlier cell) is kept when |a−b| < resolution(tour of a)
+/// · range(a) / r̄(tour of a) · const, so an edge shared by two triangles is judged once, and it
+/// makes an angle of at least min_edge_angle_deg with the beam through its midpoint (a depth jump
+/// runs along the beam). `res` comes from tour_resolutions with the same stepsize; a tour without
+/// an entry makes no triangle. Vertices are the used cells in grid order (Mesh::vertex_cell),
+/// triangles wind counter-clockwise seen from the sensor (origin). Throws Error::usage for invalid
+/// options, a tour in `res` outside the grid, missing x/y/z/valid.
 Mesh triangulate(const Grid& grid, std::span<const TourResolution> res,
                  const TriangulateOptions& options = {});
 

@@ -22,12 +22,12 @@
 namespace helix::test {
 
 struct MeshSoundness {
-  std::size_t repeated_vertex = 0;       ///< triangles using one vertex twice
-  std::size_t zero_area = 0;             ///< triangles of zero area (float coordinates)
-  std::size_t shared_positions = 0;      ///< vertices at the position of an earlier vertex
-  std::size_t non_manifold_edges = 0;    ///< edges of more than two triangles
-  std::size_t non_manifold_vertices = 0; ///< vertices whose triangles form more than one fan
-  std::size_t overlapping_pairs = 0;     ///< triangle pairs, no vertex shared, seen overlapping
+  std::size_t repeated_vertex = 0;        ///< triangles using one vertex twice
+  std::size_t zero_area = 0;              ///< triangles of zero area (float coordinates)
+  std::size_t shared_positions = 0;       ///< vertices at the position of an earlier vertex
+  std::size_t non_manifold_edges = 0;     ///< edges of more than two triangles
+  std::size_t non_manifold_vertices = 0;  ///< vertices whose triangles form more than one fan
+  std::size_t overlapping_pairs = 0;      ///< triangle pairs, no vertex shared, seen overlapping
 };
 
 inline Eigen::Vector3d position(const Mesh& m, std::uint32_t v) {
@@ -56,7 +56,8 @@ inline bool overlap(const Mesh& m, const std::array<std::uint32_t, 3>& a,
   const double eps = 1e-9 * std::max(scale, 1e-12);
   auto separated = [&](const std::array<Eigen::Vector2d, 3>& t) {
     for (int e = 0; e < 3; ++e) {
-      const Eigen::Vector2d d = t[static_cast<std::size_t>((e + 1) % 3)] - t[static_cast<std::size_t>(e)];
+      const Eigen::Vector2d d =
+          t[static_cast<std::size_t>((e + 1) % 3)] - t[static_cast<std::size_t>(e)];
       const Eigen::Vector2d n(-d.y(), d.x());
       double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
       for (const auto& p : pa) amin = std::min(amin, n.dot(p)), amax = std::max(amax, n.dot(p));
@@ -130,7 +131,8 @@ inline MeshSoundness check_mesh(const Mesh& m) {
     }
     const Eigen::Vector3d flo = lo.array().floor(), fhi = hi.array().floor();
     for (auto x = static_cast<std::int64_t>(flo.x()); x <= static_cast<std::int64_t>(fhi.x()); ++x)
-      for (auto y = static_cast<std::int64_t>(flo.y()); y <= static_cast<std::int64_t>(fhi.y()); ++y)
+      for (auto y = static_cast<std::int64_t>(flo.y()); y <= static_cast<std::int64_t>(fhi.y());
+           ++y)
         for (auto z = static_cast<std::int64_t>(flo.z()); z <= static_cast<std::int64_t>(fhi.z());
              ++z)
           cells[key(x, y, z)].push_back(t);

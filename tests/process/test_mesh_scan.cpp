@@ -80,15 +80,14 @@ TEST(ScanThresholds, ADepthJumpIsNeverMeshedAtAnyNoiseOrSpacing) {
       // Left half a wall at 2 m, right half one 0.3 m behind it (and a jump of 10 σ + 4 beam
       // spacings at the least).
       const double jump = std::max(0.3, 10 * noise_m + 4 * 2.3 * step_deg * kDeg * 4);
-      const Grid g = make_grid(l, [&](const Eigen::Vector3d& d) {
-        return (d.z() < 0 ? 2.0 : 2.0 + jump) / d.x();
-      });
+      const Grid g = make_grid(
+          l, [&](const Eigen::Vector3d& d) { return (d.z() < 0 ? 2.0 : 2.0 + jump) / d.x(); });
       const Mesh m = scan_mesh(g);
       // Both walls meshed; where the noise (1 cm) far exceeds the beam spacing (3.5 mm at 0.1°)
       // the steepest noisy edges are left out, but most of each wall still is meshed.
       const std::size_t both_walls = 2u * 11 * 58;
-      EXPECT_GT(m.triangle_count(), noise_m > 2 * 2.0 * step_deg * kDeg ? both_walls * 2 / 3
-                                                                             : both_walls * 9 / 10)
+      EXPECT_GT(m.triangle_count(),
+                noise_m > 2 * 2.0 * step_deg * kDeg ? both_walls * 2 / 3 : both_walls * 9 / 10)
           << step_deg << "° " << noise_m;
       for (const auto& t : m.triangles) {
         double lo = 1e9, hi = 0;
@@ -116,8 +115,10 @@ Grid tilting_scan(double noise_m, unsigned seed) {
   std::normal_distribution<double> noise(0.0, noise_m);
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t j = 0; j < cols; ++j) {
-      const double a = 0.5 * kDeg * static_cast<double>(j), tilt = 0.5 * kDeg * static_cast<double>(i);
-      const Eigen::Vector3d d(std::cos(a), std::sin(a) * std::cos(tilt), std::sin(a) * std::sin(tilt));
+      const double a = 0.5 * kDeg * static_cast<double>(j),
+                   tilt = 0.5 * kDeg * static_cast<double>(i);
+      const Eigen::Vector3d d(std::cos(a), std::sin(a) * std::cos(tilt),
+                              std::sin(a) * std::sin(tilt));
       // A wall facing the scanner 3 m along its axis; the range quantised to 1 mm as Kurt3D's.
       double rk = 3.0 / d.x() + (noise_m > 0 ? noise(rng) : 0.0);
       rk = std::round(rk * 1000) / 1000;
@@ -184,8 +185,9 @@ void check_kurt3d(const std::string& path) {
     }
   EXPECT_EQ(long_edges, 0u) << path;
   const auto range = g.find<double>(channel::kRangeM);
-  std::printf("%s: range noise %.2f mm\n", path.c_str(),
-              1000 * measure_scan_scale(g, range, g.find<std::uint8_t>(channel::kNoisy)).range_noise_m);
+  std::printf(
+      "%s: range noise %.2f mm\n", path.c_str(),
+      1000 * measure_scan_scale(g, range, g.find<std::uint8_t>(channel::kNoisy)).range_noise_m);
   EXPECT_EQ(near, 0u) << path;
   std::printf("%s: %zu triangles, %zu vertices, %zu edges over 0.25 m; edge / (range x beams):",
               path.c_str(), m.triangle_count(), m.vertex_count(), over_25cm);

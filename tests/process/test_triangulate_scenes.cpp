@@ -99,93 +99,95 @@ TEST_P(TwoBoards, BothFacesMeshedAndNoTriangleAcrossTheOcclusion) {
   NoiseOptions no;
   mark_noise(g, tour_resolutions(g, 1), no);
   for (const std::string rule : {"thesis", "scan"})
-  for (const int s : {1, 10, 50}) {
-    // The thesis' rule: a face at incidence θ spreads its points by α·r / cos θ: the boards at
-    // 45° meet at 67.5° incidence (1/cos = 2.6), so horconst 3 (Eq. 3.32); the verticals are
-    // unaffected. The scan rule (the default) needs no constant.
-    TriangulateOptions o;
-    o.stepsize = s;
-    if (rule == "thesis") {
-      o.thresholds = "thesis";
-      o.horconst = 3;
-      o.diaconst = 3;
-      o.verconst = 1.5;
-    }
-    const Mesh m = triangulate(g, tour_resolutions(g, s), o);
-    if (rule == "scan" && s == 1) {
-      // A helix scan of a room meshed as surfaces, not strips along each tour: nearly every
-      // cell of the room a vertex, with about two triangles each (across the tours too).
-      const auto valid = g.get<std::uint8_t>(channel::kValid);
-      const auto noisy = g.get<std::uint8_t>(channel::kNoisy);
-      std::size_t room = 0, room_vertices = 0;
-      for (std::size_t k = 0; k < g.size(); ++k)
-        room += valid[k] && !noisy[k] && scan.cell_object[k] == "room";
-      for (const auto c : m.vertex_cell) room_vertices += scan.cell_object[c] == "room";
-      EXPECT_GT(room_vertices * 100, room * 90) << GetParam();  // measured 92-93 %
-      EXPECT_GT(m.triangle_count() * 10, room * 15) << GetParam();  // measured 1.6
-      std::printf("%s scan rule: %zu triangles, %zu of %zu room cells vertices\n", GetParam(),
-                  m.triangle_count(), room_vertices, room);
-    }
-    std::map<std::string, std::size_t> on;
-    std::size_t across = 0, at_boards = 0;
-    for (const auto& t : m.triangles) {
-      std::set<std::string> objects;
-      bool unknown = false;
-      for (const auto v : t) {
-        const std::string& obj = scan.cell_object[m.vertex_cell[v]];
-        unknown = unknown || obj.empty();
-        objects.insert(obj);
+    for (const int s : {1, 10, 50}) {
+      // The thesis' rule: a face at incidence θ spreads its points by α·r / cos θ: the boards at
+      // 45° meet at 67.5° incidence (1/cos = 2.6), so horconst 3 (Eq. 3.32); the verticals are
+      // unaffected. The scan rule (the default) needs no constant.
+      TriangulateOptions o;
+      o.stepsize = s;
+      if (rule == "thesis") {
+        o.thresholds = "thesis";
+        o.horconst = 3;
+        o.diaconst = 3;
+        o.verconst = 1.5;
       }
-      // The occlusion: a board in front of the room; the two boards touch along their edge.
-      if (!unknown && objects.count("room") && objects.size() > 1) ++across;
-      if (!unknown && objects.size() == 1) ++on[*objects.begin()];
-      // Mixed pixels have no single object: a triangle at a board spans no more than the board's
-      // own depth, never the ≥ 1.5 m back to the walls. (The floor seen at grazing incidence has
-      // legitimately long vertical edges, so this holds at the boards only.)
-      if (objects.count("board-a") || objects.count("board-b")) {
-        ++at_boards;
-        EXPECT_LT(max_range_jump(g, m, t), 0.5) << GetParam() << " " << rule << " stepsize " << s;
+      const Mesh m = triangulate(g, tour_resolutions(g, s), o);
+      if (rule == "scan" && s == 1) {
+        // A helix scan of a room meshed as surfaces, not strips along each tour: nearly every
+        // cell of the room a vertex, with about two triangles each (across the tours too).
+        const auto valid = g.get<std::uint8_t>(channel::kValid);
+        const auto noisy = g.get<std::uint8_t>(channel::kNoisy);
+        std::size_t room = 0, room_vertices = 0;
+        for (std::size_t k = 0; k < g.size(); ++k)
+          room += valid[k] && !noisy[k] && scan.cell_object[k] == "room";
+        for (const auto c : m.vertex_cell) room_vertices += scan.cell_object[c] == "room";
+        EXPECT_GT(room_vertices * 100, room * 90) << GetParam();      // measured 92-93 %
+        EXPECT_GT(m.triangle_count() * 10, room * 15) << GetParam();  // measured 1.6
+        std::printf("%s scan rule: %zu triangles, %zu of %zu room cells vertices\n", GetParam(),
+                    m.triangle_count(), room_vertices, room);
       }
-    }
-    EXPECT_EQ(across, 0u) << GetParam() << " " << rule << " stepsize " << s;
-    EXPECT_GT(at_boards, 0u);
-    EXPECT_GT(on["board-a"], s == 50   ? 2u
-                             : s == 10 ? 40u
-                                       : 400u)
-        << GetParam() << " stepsize " << s;
-    EXPECT_GT(on["board-b"], s == 50   ? 2u
-                             : s == 10 ? 40u
-                                       : 400u)
-        << GetParam() << " stepsize " << s;
-    EXPECT_GT(on["room"], on["board-a"]) << GetParam() << " stepsize " << s;
-    if (s != 10) continue;
+      std::map<std::string, std::size_t> on;
+      std::size_t across = 0, at_boards = 0;
+      for (const auto& t : m.triangles) {
+        std::set<std::string> objects;
+        bool unknown = false;
+        for (const auto v : t) {
+          const std::string& obj = scan.cell_object[m.vertex_cell[v]];
+          unknown = unknown || obj.empty();
+          objects.insert(obj);
+        }
+        // The occlusion: a board in front of the room; the two boards touch along their edge.
+        if (!unknown && objects.count("room") && objects.size() > 1) ++across;
+        if (!unknown && objects.size() == 1) ++on[*objects.begin()];
+        // Mixed pixels have no single object: a triangle at a board spans no more than the board's
+        // own depth, never the ≥ 1.5 m back to the walls. (The floor seen at grazing incidence has
+        // legitimately long vertical edges, so this holds at the boards only.)
+        if (objects.count("board-a") || objects.count("board-b")) {
+          ++at_boards;
+          EXPECT_LT(max_range_jump(g, m, t), 0.5) << GetParam() << " " << rule << " stepsize " << s;
+        }
+      }
+      EXPECT_EQ(across, 0u) << GetParam() << " " << rule << " stepsize " << s;
+      EXPECT_GT(at_boards, 0u);
+      EXPECT_GT(on["board-a"], s == 50   ? 2u
+                               : s == 10 ? 40u
+                                         : 400u)
+          << GetParam() << " stepsize " << s;
+      EXPECT_GT(on["board-b"], s == 50   ? 2u
+                               : s == 10 ? 40u
+                                         : 400u)
+          << GetParam() << " stepsize " << s;
+      EXPECT_GT(on["room"], on["board-a"]) << GetParam() << " stepsize " << s;
+      if (s != 10) continue;
 
-    // Sharp edges (normals > 0.5 rad apart): along the boards' common edge (x ≈ 1.4 m, z ≈ 0),
-    // and hardly anywhere on the flat boards away from it.
-    Mesh marked = m;
-    mark_sharp_features(marked);
-    std::size_t crease = 0, flat = 0, flat_edges = 0;
-    auto board_cell = [&](std::uint32_t v) {
-      const std::string& obj = scan.cell_object[marked.vertex_cell[v]];
-      return obj == "board-a" || obj == "board-b";
-    };
-    auto near_crease = [&](std::uint32_t v) { return std::abs(marked.vertices_m[v][2]) < 0.06f; };
-    auto far_from_crease = [&](std::uint32_t v) {
-      return std::abs(marked.vertices_m[v][2]) > 0.1f;
-    };
-    for (const auto& e : marked.sharp_edges) {
-      if (board_cell(e[0]) && board_cell(e[1]) && near_crease(e[0]) && near_crease(e[1])) ++crease;
-      if (board_cell(e[0]) && board_cell(e[1]) && far_from_crease(e[0]) && far_from_crease(e[1]))
-        ++flat;
-    }
-    for (const auto& t : marked.triangles)
-      for (int e = 0; e < 3; ++e) {
-        const auto a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
-        flat_edges += board_cell(a) && board_cell(b) && far_from_crease(a) && far_from_crease(b);
+      // Sharp edges (normals > 0.5 rad apart): along the boards' common edge (x ≈ 1.4 m, z ≈ 0),
+      // and hardly anywhere on the flat boards away from it.
+      Mesh marked = m;
+      mark_sharp_features(marked);
+      std::size_t crease = 0, flat = 0, flat_edges = 0;
+      auto board_cell = [&](std::uint32_t v) {
+        const std::string& obj = scan.cell_object[marked.vertex_cell[v]];
+        return obj == "board-a" || obj == "board-b";
+      };
+      auto near_crease = [&](std::uint32_t v) { return std::abs(marked.vertices_m[v][2]) < 0.06f; };
+      auto far_from_crease = [&](std::uint32_t v) {
+        return std::abs(marked.vertices_m[v][2]) > 0.1f;
+      };
+      for (const auto& e : marked.sharp_edges) {
+        if (board_cell(e[0]) && board_cell(e[1]) && near_crease(e[0]) && near_crease(e[1]))
+          ++crease;
+        if (board_cell(e[0]) && board_cell(e[1]) && far_from_crease(e[0]) && far_from_crease(e[1]))
+          ++flat;
       }
-    EXPECT_GE(crease, 5u) << GetParam();  // the boards span ~10 tours
-    EXPECT_LT(flat * 20, flat_edges) << GetParam() << ": " << flat << " of " << flat_edges;
-  }
+      for (const auto& t : marked.triangles)
+        for (int e = 0; e < 3; ++e) {
+          const auto a = t[static_cast<std::size_t>(e)],
+                     b = t[static_cast<std::size_t>((e + 1) % 3)];
+          flat_edges += board_cell(a) && board_cell(b) && far_from_crease(a) && far_from_crease(b);
+        }
+      EXPECT_GE(crease, 5u) << GetParam();  // the boards span ~10 tours
+      EXPECT_LT(flat * 20, flat_edges) << GetParam() << ": " << flat << " of " << flat_edges;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Edges, TwoBoards,

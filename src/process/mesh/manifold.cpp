@@ -61,8 +61,8 @@ std::size_t mark_extra_fans(const Mesh& m, std::vector<std::uint8_t>& drop) {
       }
     size.assign(count, 0);
     for (std::uint32_t a = 0; a < count; ++a) ++size[root(parent, a)];
-    const auto largest = static_cast<std::uint32_t>(
-        std::max_element(size.begin(), size.end()) - size.begin());
+    const auto largest =
+        static_cast<std::uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
     if (size[largest] == count) continue;
     for (std::uint32_t a = 0; a < count; ++a)
       if (root(parent, a) != largest && !drop[around[begin + a]]) {

@@ -21,8 +21,9 @@ struct ScanScale {
 };
 
 /// The scale of `grid` (channels x_m/y_m/z_m, valid; `noisy` cells are skipped when the span is
-/// not empty; ranges from `range_m`, or |x y z| when it is empty). At most ~2^18 samples enter each median (evenly strided),
-/// so the cost and memory stay flat for any grid size; the result is deterministic.
+/// not empty; ranges from `range_m`, or |x y z| when it is empty). At most ~2^18 samples enter each
+/// median (evenly strided), so the cost and memory stay flat for any grid size; the result is
+/// deterministic.
 ScanScale measure_scan_scale(const Grid& grid, std::span<const double> range_m,
                              std::span<const std::uint8_t> noisy);
 

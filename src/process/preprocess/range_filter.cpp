@@ -9,8 +9,8 @@ namespace helix::process {
 
 std::uint64_t filter_range(Grid& grid, double min_range_m, double max_range_m) {
   if (!(min_range_m >= 0))
-    throw Error::usage("--min-range", "min range " + std::to_string(min_range_m) +
-                                          " m is negative");
+    throw Error::usage("--min-range",
+                       "min range " + std::to_string(min_range_m) + " m is negative");
   if (max_range_m > 0 && !(max_range_m > min_range_m))
     throw Error::usage("--max-range", "max range " + std::to_string(max_range_m) +
                                           " m is not above the min range " +
@@ -23,8 +23,7 @@ std::uint64_t filter_range(Grid& grid, double min_range_m, double max_range_m) {
   std::uint64_t cleared = 0;
   for (std::size_t k = 0; k < grid.size(); ++k) {
     if (!valid[k]) continue;
-    const double r =
-        range.empty() ? std::sqrt(x[k] * x[k] + y[k] * y[k] + z[k] * z[k]) : range[k];
+    const double r = range.empty() ? std::sqrt(x[k] * x[k] + y[k] * y[k] + z[k] * z[k]) : range[k];
     if (r >= min_range_m && r <= far_m) continue;
     valid[k] = 0;
     ++cleared;
