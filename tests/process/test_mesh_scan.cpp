@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "io/organized_scan.hpp"
+#include "io/sensors/organized_scan.hpp"
 #include "mesh_checks.hpp"
 #include "mesh_fixtures.hpp"
 #include "process/mesh/scan_scale.hpp"
