@@ -78,9 +78,15 @@ void add_processing_flags(CLI::App& cmd, ProcessRequest& r, bool with_rig) {
                "fit a line per object and tour, project the points on it and re-mesh "
                "(mesh-linefit.ply)")
       ->group(process::stage_def(Stage::line_fit).help_group);
-  for (const process::StageDef* def : process::registered_stages())
-    if (def->params)
-      add_param_flags(cmd, def->params->bind(r.pipeline), def->help_group, kOwnFlags);
+  // A flag the verb already has is its own (the demo's --min-range/--max-range filter the
+  // samples at the device: the same range filter, before processing).
+  for (const process::StageDef* def : process::registered_stages()) {
+    if (!def->params) continue;
+    std::set<std::string> skip = kOwnFlags;
+    for (const BoundParam& p : def->params->bind(r.pipeline))
+      if (cmd.get_option_no_throw("--" + p.spec->flag)) skip.insert(p.spec->flag);
+    add_param_flags(cmd, def->params->bind(r.pipeline), def->help_group, skip);
+  }
 }
 
 void note_given_flags(const CLI::App& cmd, ProcessRequest& r) {

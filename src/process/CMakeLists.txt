@@ -4,6 +4,7 @@
 helix_library(process
   SOURCES
     preprocess/preprocess.cpp
+    preprocess/range_filter.cpp
     preprocess/sample_stream.cpp
     preprocess/resolution.cpp
     noise/noise.cpp
@@ -16,6 +17,8 @@ helix_library(process
     segment/segment.cpp
     segment/segment_report.cpp
     mesh/triangulate.cpp
+    mesh/scan_scale.cpp
+    mesh/manifold.cpp
     mesh/sharp_edges.cpp
     mesh/line_fit.cpp
     stage_registry.cpp

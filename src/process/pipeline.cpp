@@ -4,6 +4,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "process/preprocess/range_filter.hpp"
 #include "process/stage_registry.hpp"
 
 namespace helix::process {
@@ -85,6 +86,7 @@ PipelineResult run_pipeline(Grid& grid, const PipelineOptions& o,
                             const std::function<void(Stage)>& on_stage_done) {
   validate(o);
   PipelineResult r;
+  r.range_filtered = filter_range(grid, o.preprocess.min_range_m, o.preprocess.max_range_m);
   StageRun run{grid, o, r, {}};
   for (const Stage stage : o.stages) {  // validated: in run order, each after what it needs
     const StageDef& def = stage_def(stage);

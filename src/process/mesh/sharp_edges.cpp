@@ -236,10 +236,23 @@ const ParamTable<SharpFeatureOptions>& SharpFeatureOptions::params() {
 
 namespace {
 
+// Whether each triangle's lowest vertex index is at least the one before's: the order
+// triangulate writes a grid mesh in, which cells welded into one vertex (scan thresholds) break.
+bool in_lowest_vertex_order(const Mesh& mesh) {
+  std::uint32_t last = 0;
+  for (const auto& t : mesh.triangles) {
+    const std::uint32_t lowest = std::min({t[0], t[1], t[2]});
+    if (lowest < last) return false;
+    last = lowest;
+  }
+  return true;
+}
+
 void run_sharp_features(StageRun& s) {
   // triangulate's mesh, where only grid neighbours share edges (MeshKind::grid) unless one step
-  // spans a whole row.
-  const MeshKind kind = static_cast<std::size_t>(s.options.triangulate.stepsize) < s.grid.cols()
+  // spans a whole row or welded cells broke the grid order.
+  const MeshKind kind = static_cast<std::size_t>(s.options.triangulate.stepsize) < s.grid.cols() &&
+                                in_lowest_vertex_order(*s.result.mesh)
                             ? MeshKind::grid
                             : MeshKind::general;
   mark_sharp_features(*s.result.mesh, s.options.sharp_features.angle_rad, kind);
