@@ -39,7 +39,7 @@ endif()
 include(HelixPch)  # after the sanitizer flags: a shared PCH is built with the flags of its users
 
 # Lower layers first; a layer never includes a higher one (see docs/architecture.md).
-foreach(layer core io device acquire process web cli)
+foreach(layer core io device acquire process app web cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
     add_subdirectory(src/${layer})
   endif()

@@ -7,6 +7,7 @@
 #include "core/rig_profile.hpp"
 #include "device/replay/replay_device.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
+#include "device/sim/scene/rig_pose.hpp"
 #include "device/sim/sim_device.hpp"
 
 namespace helix::acquire {
@@ -17,7 +18,8 @@ std::unique_ptr<Device> make_sim(const std::string& scene, const DeviceRequest& 
   const RigProfile rig = resolve_rig_profile(r.rig.empty() ? "ar4000-helical" : r.rig);
   sim::OpticsOptions::params().validate(r.optics);
   sim::SimOptions::params().validate(r.sim);
-  auto optics = std::make_shared<sim::Optics>(sim::load_scene(scene), rig, r.optics);
+  auto optics = std::make_shared<sim::Optics>(
+      sim::place_rig(sim::load_scene(scene), r.sim.rig_pose), rig, r.optics);
   const std::string name = optics->scene().name;
   return std::make_unique<sim::SimDevice>(
       std::move(optics), rig, r.sim,

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   helix::cli::add_process_verb(app, result);
   helix::cli::add_inspect_verb(app, result);
   helix::cli::add_convert_verb(app, result);
+  helix::cli::add_register_verb(app, result);
   helix::cli::add_serve_verb(app, result);
 
   try {

@@ -18,6 +18,7 @@
 #include "core/jump_counter.hpp"
 #include "core/rig_profile.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
+#include "device/sim/scene/rig_pose.hpp"
 #include "device/sim/scene/truth.hpp"
 #include "device/sim/sim_device.hpp"
 #include "io/hxs_writer.hpp"
@@ -99,7 +100,8 @@ nlohmann::json run_simulation(SimulateRequest o) {
   sim::OpticsOptions::params().validate(o.optics);
   sim::SimOptions::params().validate(o.sim);
 
-  auto optics = std::make_shared<sim::Optics>(sim::load_scene(o.scene), rig, o.optics);
+  auto optics = std::make_shared<sim::Optics>(
+      sim::place_rig(sim::load_scene(o.scene), o.sim.rig_pose), rig, o.optics);
   const std::string scene_name = optics->scene().name;
   sim::SimOptions sim_options = o.sim;
   sim_options.keep_truth = !o.truth.empty();

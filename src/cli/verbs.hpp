@@ -19,6 +19,7 @@ void add_measure_verb(CLI::App& app, VerbResult& result);
 void add_process_verb(CLI::App& app, VerbResult& result);
 void add_inspect_verb(CLI::App& app, VerbResult& result);
 void add_convert_verb(CLI::App& app, VerbResult& result);
+void add_register_verb(CLI::App& app, VerbResult& result);
 void add_serve_verb(CLI::App& app, VerbResult& result);
 void add_acquire_verb(CLI::App& app, VerbResult& result);
 

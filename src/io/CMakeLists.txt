@@ -23,6 +23,7 @@ helix_library(io
     cloud_writer.cpp
     # real-sensor organized scans (docs/formats.md "Real-sensor scans read by helixscan")
     uos3d_reader.cpp
+    pose_files.cpp
     pcap_reader.cpp
     ouster_metadata.cpp
     ouster_reader.cpp

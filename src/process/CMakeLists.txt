@@ -20,6 +20,12 @@ helix_library(process
     segment_report.cpp
     scan_run.cpp
     scan_outputs.cpp
+    register/oriented_points.cpp
+    register/point_tree.cpp
+    register/icp.cpp
+    register/pose_graph.cpp
+    register/register_scans.cpp
+    register/map_integration.cpp
   PUBLIC_DEPS helix_core helix_io nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb
 )

@@ -23,6 +23,10 @@ const ParamTable<SimOptions>& SimOptions::params() {
     t.integer("threads", "threads", "", &S::threads, 0, 256,
               "threads computing the sensor optics (0 = all cores); the samples are the same "
               "for any count");
+    t.text("rig_pose", "pose", &S::rig_pose,
+           "where the rig stands in the scene: x,y,z,yaw,pitch,roll (m, deg; yaw turns x "
+           "towards z about the up axis y); empty = the scene's origin. Scans of one scene from "
+           "several poses are registration's ground truth");
     return t;
   }();
   return table;

@@ -3,6 +3,7 @@
 /// history, the slow-consumer model, and whether the library has tracked the encoders already.
 
 #include <cstdint>
+#include <string>
 
 #include "core/params.hpp"
 
@@ -17,6 +18,9 @@ struct SimOptions {
   bool track_encoders = true;  ///< library tracked both index pulses before sampling
   bool keep_truth = false;     ///< record the ground truth of every sample (SimDevice::truth)
   int threads = 1;  ///< threads measuring the optics (0 = all cores); never changes a sample
+  /// Where the rig stands in the scene: "x,y,z,yaw,pitch,roll" (m, deg; scene/rig_pose.hpp),
+  /// empty = at the scene's origin. Applied where the scene is loaded (sim::place_rig).
+  std::string rig_pose;
 
   static const ParamTable<SimOptions>& params();
 };

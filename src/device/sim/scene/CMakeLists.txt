@@ -37,6 +37,7 @@ helix_library(scene
     scene.cpp
     json_reader.cpp
     pose.cpp
+    rig_pose.cpp
     mesh_file.cpp
     scene_file.cpp
     builtin_scenes.cpp

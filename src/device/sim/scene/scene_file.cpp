@@ -9,6 +9,7 @@
 #include "device/sim/scene/json_reader.hpp"
 #include "device/sim/scene/mesh_file.hpp"
 #include "device/sim/scene/pose.hpp"
+#include "device/sim/scene/rig_pose.hpp"
 #include "io/file_util.hpp"
 
 namespace helix::sim {
@@ -40,24 +41,6 @@ Material read_material(const JsonReader& r, const Materials& materials, const st
     return it->second;
   }
   return read_material_body(r, owner);
-}
-
-void transform(SurfaceGeometry& g, const Pose& pose) {
-  if (auto* p = std::get_if<PlaneRect>(&g)) {
-    p->center_m = pose.apply(p->center_m);
-    p->normal = pose.rotate(p->normal);
-    p->up = pose.rotate(p->up);
-  } else if (auto* d = std::get_if<Disc>(&g)) {
-    d->center_m = pose.apply(d->center_m);
-    d->normal = pose.rotate(d->normal);
-  } else if (auto* s = std::get_if<Sphere>(&g)) {
-    s->center_m = pose.apply(s->center_m);
-  } else if (auto* c = std::get_if<CylinderSide>(&g)) {
-    c->center_m = pose.apply(c->center_m);
-    c->axis = pose.rotate(c->axis);
-  } else if (auto* m = std::get_if<TriangleMesh>(&g)) {
-    for (auto& v : m->vertices_m) v = pose.apply(v);
-  }
 }
 
 PlaneRect rect(const Eigen::Vector3d& c, const Eigen::Vector3d& n, const Eigen::Vector3d& up,
