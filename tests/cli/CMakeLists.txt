@@ -12,3 +12,6 @@ helix_test(test_end_to_end SOURCES test_end_to_end.cpp
   LIBS helix_io helix_scene helix_process nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(test_end_to_end PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_end_to_end helixscan)
+helix_test(test_register_cli SOURCES test_register_cli.cpp LIBS helix_io nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(test_register_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_register_cli helixscan)

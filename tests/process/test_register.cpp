@@ -150,16 +150,16 @@ TEST(RegisterPoseGraph, RejectsAnEdgeToNoScan) {
 // graph, the scans agree with them at least as well as the sequential chain did.
 TEST(RegisterLoop, PoseGraphAgreesWithTheLoopBetterThanTheChain) {
   const std::vector<Eigen::Isometry3d> truth = {
-      pose_xyz_yaw(0, 0, 0, 0), pose_xyz_yaw(1.0, 0, 0.2, 25), pose_xyz_yaw(1.4, 0.1, 1.3, 50),
-      pose_xyz_yaw(0.2, 0, 1.5, 75)};
+      pose_xyz_yaw(0, 0, 0, 0), pose_xyz_yaw(0.6, 0, 0.1, 10), pose_xyz_yaw(0.8, 0.05, 0.7, 20),
+      pose_xyz_yaw(0.1, 0, 0.8, 30)};
   std::vector<OrientedPoints> scans;
-  const std::size_t rows = kSanitized ? 50 : 90, cols = kSanitized ? 150 : 270;
+  const std::size_t rows = kSanitized ? 40 : 60, cols = kSanitized ? 120 : 180;
   for (std::size_t k = 0; k < truth.size(); ++k)
     scans.push_back(oriented_points_from_grid(
         synthetic_room_scan(truth[k], rows, cols, 0.004, static_cast<unsigned>(10 + k))));
   const RegistrationResult r = register_scans(scans, {}, RegistrationOptions{});
   ASSERT_TRUE(r.graph_ran);
-  ASSERT_GT(r.pairs.size(), 3u);  // three sequential pairs and the overlapping ones
+  ASSERT_EQ(r.pairs.size(), 6u);  // three sequential pairs and the three overlapping ones
   double chain = 0, graph = 0;
   for (const auto& p : r.pairs) {
     chain += p.chain_disagreement.translation_m;
@@ -223,7 +223,7 @@ TEST_P(RegisterKurt3d, AtLeastOpen3dsFitFromIdentityAndOdometry) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FromIdentityAndOdometry, RegisterKurt3d, ::testing::Bool(),
-                         [](const auto& info) { return info.param ? "odometry" : "identity"; });
+                         [](const auto& p) { return p.param ? "odometry" : "identity"; });
 
 }  // namespace
 }  // namespace helix::process

@@ -27,7 +27,7 @@ struct IcpOptions {
   double fine_distance_m = 0.1;         ///< at the last (geometric steps between)
   int max_iterations = 30;              ///< per level
   std::string kernel = "tukey";         ///< robust kernel on the point-to-plane residual
-  double kernel_scale = 0.5;            ///< its width as a fraction of the level's distance
+  double kernel_scale = 1.0;            ///< its width as a fraction of the level's distance
   double converged_rotation_rad = 1e-5; ///< a level stops once a step turns less than this
   double converged_translation_m = 1e-5;  ///< and moves less than this
 

@@ -26,7 +26,7 @@ struct NormalOptions {
   int window_half_cells = 1;       ///< h: 1 → the 3 × 3 neighbourhood
   double max_neighbour_m = 0.2;    ///< neighbours farther from the cell are another surface
   int min_neighbours = 4;          ///< valid neighbours (with the cell) needed for a normal
-  double max_flatness = 0.2;       ///< λ_min / λ_mid above this: not a surface (no normal)
+  double max_flatness = 0.5;       ///< λ_min / λ_mid above this: not a surface (no normal)
 
   static const ParamTable<NormalOptions>& params();
 };

@@ -93,6 +93,8 @@ RegistrationResult register_scans(const std::vector<OrientedPoints>& scans,
         p.source = j;
         p.sequential = false;
         p.icp = icp(*pyramids[j], *pyramids[i], rel, options.icp);
+        // An ICP that slid off the overlap is no measurement of the pair.
+        if (p.icp.fit.fitness < options.min_overlap) continue;
         result.pairs.push_back(std::move(p));
       }
     if (result.pairs.size() > n - 1) {

@@ -15,7 +15,9 @@
 namespace helix::process {
 
 struct RegistrationOptions {
-  double min_overlap = 0.3;  ///< a non-consecutive pair fitting at least this well gets an edge
+  /// A non-consecutive pair gets an edge when it fits at least this well under the sequential
+  /// poses and after its own ICP.
+  double min_overlap = 0.3;
   NormalOptions normals;
   IcpOptions icp;
   PoseGraphOptions graph;
