@@ -58,7 +58,10 @@ TEST(RegisterCli, TwoVirtualRigScansFromKnownPosesAreRecovered) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const CliRun b = helixscan(sim + "--pose -0.9,0,1.2,20,0,0 -o " + dir + "/b.hxs");
   ASSERT_EQ(b.exit_code, 0) << b.err;
-  const CliRun r = helixscan("register " + dir + "/a.hxs " + dir + "/b.hxs -o " + dir + "/out");
+  // 1.2 m across the room is beyond the default first level's 0.5 m correspondences: a wider
+  // first level pulls it in (docs/registration.md).
+  const CliRun r = helixscan("register " + dir + "/a.hxs " + dir + "/b.hxs --icp-coarse-distance 1.5 -o " +
+                             dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const nlohmann::json poses = nlohmann::json::parse(slurp(dir + "/out/poses.json"));
