@@ -30,6 +30,7 @@ if(HELIX_BUILD_TESTS)
   set_tests_properties(bench_smoke.bench_process PROPERTIES ENVIRONMENT HELIX_BENCH_SMOKE=1)
 endif()
 helix_bench(bench_triangulate SOURCES bench_triangulate.cpp LIBS helix_process TBB::tbb)
+helix_bench(bench_register SOURCES bench_register.cpp LIBS helix_process helix_io)
 
 # Peer benchmark (issue 4): the same triangulation against PCL's OrganizedFastMesh. Off by
 # default (a peer is optional); `make bench-peers` installs libpcl-dev, configures with
