@@ -9,6 +9,7 @@
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/scene/mesh_file.hpp"
 #include "device/sim/scene/pose.hpp"
+#include "device/sim/scene/rig_pose.hpp"
 #include "scene_test_util.hpp"
 
 namespace helix::sim {
@@ -194,6 +195,23 @@ TEST(SceneFile, LoadSceneTakesABuiltinNameOrAFile) {
     EXPECT_THAT(e.what(), HasSubstr("flat-board"));  // lists the built-in names
   }
   EXPECT_THROW(load_builtin_scene("mine"), Error);
+}
+
+// `simulate --pose`: the scene seen from a rig standing 1 m along +x, turned 90° (x towards z):
+// a point of the scene at the rig's position is the scan frame's origin, the scene's +z its +x.
+TEST(RigPose, PlaceRigExpressesTheSceneInTheRigsFrame) {
+  const Pose rig = parse_rig_pose("1,0,0,90,0,0");
+  EXPECT_TRUE(rig.rotate(Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  Scene scene;
+  scene.surfaces.push_back({0, "s", "s", Sphere{Eigen::Vector3d(1, 0, 2), 0.5}, {}});
+  scene.reference_beams.push_back({});
+  const Scene seen = place_rig(scene, rig);
+  EXPECT_TRUE(std::get<Sphere>(seen.surfaces[0].geometry).center_m.isApprox(Eigen::Vector3d(2, 0, 0), 1e-12));
+  EXPECT_TRUE(seen.reference_beams.empty());
+  EXPECT_EQ(place_rig(scene, "").reference_beams.size(), 1u);  // no pose: the scene as it is
+  EXPECT_THROW(parse_rig_pose("1,2,3"), Error);
+  EXPECT_THROW(parse_rig_pose("1,2,3,4,5,x"), Error);
+  EXPECT_THROW(parse_rig_pose("0,0,0,400,0,0"), Error);
 }
 
 }  // namespace
