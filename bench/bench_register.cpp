@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "io/organized_scan.hpp"
+#include "io/sensors/organized_scan.hpp"
 #include "process/register/icp.hpp"
 #include "process/register/oriented_points.hpp"
 

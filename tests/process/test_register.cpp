@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "io/organized_scan.hpp"
-#include "io/uos3d_reader.hpp"
+#include "io/sensors/organized_scan.hpp"
+#include "io/sensors/uos3d_reader.hpp"
 #include "process/register/icp.hpp"
 #include "process/register/map_integration.hpp"
 #include "process/register/oriented_points.hpp"
