@@ -11,6 +11,7 @@ helix_library(cli
     verb_process.cpp
     verb_inspect.cpp
     verb_convert.cpp
+    verb_register.cpp
     verb_serve.cpp
     verb_acquire.cpp
     verb_plan.cpp

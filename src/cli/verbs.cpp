@@ -13,6 +13,7 @@ void add_verbs(CLI::App& app, VerbResult& result) {
   add_process_verb(app, result);
   add_inspect_verb(app, result);
   add_convert_verb(app, result);
+  add_register_verb(app, result);
   add_serve_verb(app, result);
 }
 

@@ -33,6 +33,7 @@ helix_library(io
     cloud/pcd_grid.cpp
     # sensors/: real-sensor organized scans (docs/formats.md "Real-sensor scans read by helixscan")
     sensors/uos3d_reader.cpp
+    sensors/pose_files.cpp
     sensors/pcap_reader.cpp
     sensors/ouster_metadata.cpp
     sensors/ouster_reader.cpp

@@ -23,6 +23,12 @@ helix_library(process
     mesh/line_fit.cpp
     stage_registry.cpp
     pipeline.cpp
+    register/oriented_points.cpp
+    register/point_tree.cpp
+    register/icp.cpp
+    register/pose_graph.cpp
+    register/register_scans.cpp
+    register/map_integration.cpp
   PUBLIC_DEPS helix_core nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb
 )

@@ -33,3 +33,6 @@ helix_test(test_sick_cli SOURCES test_sick_cli.cpp ${PROJECT_SOURCE_DIR}/tests/d
   LIBS helix_io helix_sick nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sick_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
 add_dependencies(test_sick_cli helixscan)
+helix_test(test_register_cli SOURCES test_register_cli.cpp LIBS helix_io nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(test_register_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE:helixscan>")
+add_dependencies(test_register_cli helixscan)

@@ -19,3 +19,4 @@ helix_test(test_segment_real SOURCES test_segment_real.cpp LIBS helix_process he
 helix_test(test_triangulate_scenes SOURCES test_triangulate_scenes.cpp LIBS helix_process helix_sim helix_scene Eigen3::Eigen)
 helix_test(test_stage_registry SOURCES test_stage_registry.cpp LIBS helix_process)
 helix_test(test_mesh_scan SOURCES test_mesh_scan.cpp LIBS helix_process helix_io Eigen3::Eigen)
+helix_test(test_register SOURCES test_register.cpp LIBS helix_process helix_io TBB::tbb)
