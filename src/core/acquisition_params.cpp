@@ -56,15 +56,17 @@ double sampling_time_for_vertical_range_s(double vertical_range_deg, double mirr
 
 void validate(const AcquisitionParams& p, const RigProfile& rig) {
   const auto& table = AcquisitionParams::params();
-  table.validate(p);
   auto fail = [](const std::string& flag, const std::string& what) {
     throw Error::usage("--" + flag, what);
   };
   auto num = [](double v) { return format_number(v); };
+  // The rig's own range first: it is the one that applies (the table's [1, 1e7] Hz only bounds
+  // any interface).
   if (!(p.sample_rate_hz >= rig.sample_rate_min_hz && p.sample_rate_hz <= rig.sample_rate_max_hz))
     fail("sample-rate", "sample rate " + num(p.sample_rate_hz) + " Hz is outside the interface's [" +
                             num(rig.sample_rate_min_hz) + ", " + num(rig.sample_rate_max_hz) +
                             "] Hz");
+  table.validate(p);
   if (p.buffer_size_samples < rig.buffer_min_samples)
     fail("buffer-size", "buffer size " + std::to_string(p.buffer_size_samples) +
                             " is below the library's minimum of " +

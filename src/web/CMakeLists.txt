@@ -11,6 +11,7 @@ helix_library(web
     http_util.cpp
     data_dir.cpp
     security.cpp
+    static_files.cpp
     geometry_bin.cpp
     device_session.cpp
     scan_store.cpp
@@ -23,6 +24,7 @@ helix_library(web
     acquisition_session.cpp
     scan_processing.cpp
     routes_process.cpp
+    routes_scan_manage.cpp
     server.cpp
   PUBLIC_DEPS helix_process helix_acquire helix_io helix_core PkgConfig::HTTPLIB
               nlohmann_json::nlohmann_json fmt::fmt Threads::Threads

@@ -160,6 +160,12 @@ void AcquisitionSession::watch(Run& r) {
   const acquire::LiveStats s = r.acquisition->stats();
   summary["scan"] = r.scan;
   summary["recording"] = r.recording;
+  summary["device"] = r.device->name();  // the session releases the device only below
+  {
+    // The statistics over time stay with the recording: its buffer-fill plot outlives the run.
+    std::lock_guard lock(mutex_);
+    summary["history"] = history_json(r);
+  }
   try {
     io::write_file_atomically((data_.root() / "scans" / r.scan / kSummaryName).string(),
                               [&](std::ostream& out) { out << summary.dump(2) << '\n'; });
@@ -179,9 +185,14 @@ void AcquisitionSession::watch(Run& r) {
 }
 
 nlohmann::json AcquisitionSession::state_locked() const {
-  if (!run_) throw HttpError::not_found("acquisition", "no acquisition was started yet");
-  return {{"scan", run_->scan},
+  // No acquisition since the server started is a state like any other (a reloaded page asks).
+  if (!run_)
+    return {{"running", false}, {"scan", nullptr},   {"recording", nullptr}, {"params", nullptr},
+            {"stats", nullptr}, {"summary", nullptr}, {"error", nullptr}};
+  return {{"running", !run_->ended},
+          {"scan", run_->scan},
           {"recording", run_->recording},
+          {"params", to_json(run_->params)},
           {"stats", acquire::to_json(run_->stats)},
           {"summary", run_->summary ? *run_->summary : nlohmann::json(nullptr)},
           {"error", run_->error ? *run_->error : nlohmann::json(nullptr)}};
@@ -208,17 +219,23 @@ nlohmann::json AcquisitionSession::stop() {
 nlohmann::json AcquisitionSession::history() const {
   std::lock_guard lock(mutex_);
   if (!run_) throw HttpError::not_found("acquisition", "no acquisition was started yet");
+  nlohmann::json h = history_json(*run_);
+  h["scan"] = run_->scan;
+  return h;
+}
+
+nlohmann::json AcquisitionSession::history_json(const Run& run) {
   nlohmann::json elapsed = nlohmann::json::array(), fill = nlohmann::json::array(),
                  rate = nlohmann::json::array(), received = nlohmann::json::array(),
                  dropped = nlohmann::json::array();
-  for (const auto& h : run_->history) {
+  for (const auto& h : run.history) {
     elapsed.push_back(h.elapsed_s);
     fill.push_back(h.buffer_fill);
     rate.push_back(h.actual_rate_hz);
     received.push_back(h.received);
     dropped.push_back(h.dropped);
   }
-  return {{"scan", run_->scan},     {"interval_s", kIntervalMs / 1000.0},
+  return {{"interval_s", kIntervalMs / 1000.0},
           {"elapsed_s", elapsed},   {"buffer_fill", fill},
           {"actual_rate_hz", rate}, {"received", received},
           {"dropped", dropped}};

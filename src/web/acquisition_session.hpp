@@ -71,6 +71,8 @@ class AcquisitionSession {
   void watch(Run& run);
   void publish(Run& run, const acquire::LiveStats& stats);
   nlohmann::json state_locked() const;
+  /// The 250 ms statistics of `run` as columns (GET /api/acquisition/history, acquisition.json).
+  static nlohmann::json history_json(const Run& run);
 
   DeviceSession& device_;
   ScanStore& scans_;

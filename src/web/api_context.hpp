@@ -46,6 +46,7 @@ void add_scan_routes(httplib::Server& http, ApiContext& ctx);
 void add_plan_routes(httplib::Server& http, ApiContext& ctx);
 void add_acquisition_routes(httplib::Server& http, ApiContext& ctx);
 void add_process_routes(httplib::Server& http, ApiContext& ctx);
+void add_scan_manage_routes(httplib::Server& http, ApiContext& ctx);
 
 /// Sends the file at `path` (streamed, not read into memory), as an attachment named
 /// `download_name` when that is not empty. 404 when it is not a regular file.

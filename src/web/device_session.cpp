@@ -5,6 +5,7 @@
 
 #include "acquire/device_spec.hpp"
 #include "core/error.hpp"
+#include "core/params_json.hpp"
 #include "core/rig_profile.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "io/format_detect.hpp"
@@ -102,6 +103,7 @@ nlohmann::json DeviceSession::open(const nlohmann::json& body) {
   if (device_) device_->close();
   device_ = std::move(dev);
   spec_ = spec;
+  sim_ = driver == "sim" ? sim::SimOptions::params().to_json(request.sim) : nlohmann::json(nullptr);
   fast_ = request.as_fast_as_possible;
   return status_locked();
 }
@@ -118,6 +120,7 @@ nlohmann::json DeviceSession::status_locked() const {
                       {"name", device_->name()},
                       {"as_fast_as_possible", fast_},
                       {"in_use", in_use_},
+                      {"sim", sim_},
                       {"rig", to_json(device_->rig())}};
   // While an acquisition owns the device its threads call it; the live statistics say more.
   if (!in_use_) j["status"] = device_status_json(device_->status());
@@ -130,6 +133,7 @@ void DeviceSession::close() {
   if (device_) device_->close();
   device_.reset();
   spec_.clear();
+  sim_ = nullptr;
 }
 
 nlohmann::json DeviceSession::with_device(const std::function<nlohmann::json(Device&)>& f) {

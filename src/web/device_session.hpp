@@ -52,6 +52,7 @@ class DeviceSession {
   mutable std::mutex mutex_;
   std::unique_ptr<Device> device_;
   std::string spec_;
+  nlohmann::json sim_;  ///< the simulator options the device was opened with (all keys), or null
   bool fast_ = false;
   bool in_use_ = false;
 };

@@ -251,4 +251,11 @@ bool ScanProcessing::ensure_export(const std::string& id, const std::string& nam
   return true;
 }
 
+void ScanProcessing::forget(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  if (busy_.count(id)) throw HttpError::conflict("scan", "scan '" + id + "' is being processed");
+  kept_.erase(id);
+  order_.erase(std::remove(order_.begin(), order_.end(), id), order_.end());
+}
+
 }  // namespace helix::web

@@ -41,6 +41,10 @@ class ScanProcessing {
   /// The export names beside the files already written (for the scan's file list).
   std::vector<std::string> available_exports(const std::string& id);
 
+  /// Drops scan `id` from memory before its folder goes (DELETE /api/scans/{id}). 409 while it
+  /// is being processed.
+  void forget(const std::string& id);
+
   /// Scans kept in memory at most (the most recently processed).
   static constexpr std::size_t kMaxKept = 2;
 

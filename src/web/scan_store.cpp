@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <fstream>
 
 #include "core/error.hpp"
+#include "io/file_util.hpp"
 #include "web/http_error.hpp"
 
 namespace helix::web {
@@ -33,7 +35,56 @@ std::string iso_utc(fs::file_time_type t) {
   return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", std::chrono::floor<std::chrono::seconds>(sys));
 }
 
+/// A JSON file, or null when absent or unreadable.
+nlohmann::json json_file_or_null(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return nullptr;
+  std::ifstream in(p, std::ios::binary);
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return j.is_discarded() ? nlohmann::json(nullptr) : j;
+}
+
+/// The scans manager's row of one scan: what the acquisition summary says of it.
+void add_summary(nlohmann::json& row, const nlohmann::json& summary) {
+  if (!summary.is_object()) return;
+  auto num = [&](const char* key) {
+    auto it = summary.find(key);
+    return it != summary.end() && it->is_number() ? *it : nlohmann::json(nullptr);
+  };
+  row["device"] = summary.value("device", std::string());
+  row["samples"] = num("received");
+  row["lost_samples"] = num("dropped");
+  row["duration_s"] = num("sampling_time_s");
+  row["ok"] = summary.value("ok", true);
+}
+
 }  // namespace
+
+std::string ScanStore::display_name(const std::string& id) const {
+  const nlohmann::json meta = json_file_or_null(folder(id) / kMetaName);
+  return meta.is_object() ? meta.value("name", std::string()) : std::string();
+}
+
+void ScanStore::rename(const std::string& id, const std::string& name) {
+  const fs::path dir = folder(id);
+  if (name.empty() || name.size() > 80)
+    throw HttpError::bad_request("name", "a scan's name has 1 to 80 characters");
+  for (const char ch : name)
+    if (const auto c = static_cast<unsigned char>(ch); c < 0x20 || c == 0x7f)
+      throw HttpError::bad_request("name", "a scan's name has no control characters");
+  nlohmann::json meta = json_file_or_null(dir / kMetaName);
+  if (!meta.is_object()) meta = nlohmann::json::object();
+  meta["name"] = name;
+  io::write_file_atomically((dir / kMetaName).string(),
+                            [&](std::ostream& out) { out << meta.dump(2) << '\n'; });
+}
+
+void ScanStore::remove(const std::string& id) {
+  const fs::path dir = folder(id);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (ec) throw Error::device(dir.string(), "cannot delete the scan folder: " + ec.message());
+}
 
 std::string ScanStore::create(const std::string& label) {
   const auto now = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
@@ -84,15 +135,27 @@ nlohmann::json ScanStore::list() const {
     const std::string id = it->path().filename().string();
     if (!is_valid_id(id) || !it->is_directory(ec) || !data_.contains(it->path())) continue;
     const auto modified = fs::last_write_time(it->path(), ec);
-    rows.push_back({modified,
-                    {{"id", id},
-                     {"recording", fs::exists(it->path() / kRecordingName)},
-                     {"processed", fs::exists(it->path() / kReportName)},
-                     {"modified", iso_utc(modified)}}});
+    nlohmann::json row = {{"id", id},
+                          {"name", nullptr},
+                          {"recording", fs::exists(it->path() / kRecordingName)},
+                          {"processed", fs::exists(it->path() / kReportName)},
+                          {"modified", iso_utc(modified)},
+                          {"device", nullptr},
+                          {"samples", nullptr},
+                          {"lost_samples", nullptr},
+                          {"duration_s", nullptr},
+                          {"recording_bytes", nullptr}};
+    const auto size = fs::file_size(it->path() / kRecordingName, ec);
+    if (!ec) row["recording_bytes"] = size;
+    const nlohmann::json meta = json_file_or_null(it->path() / kMetaName);
+    if (meta.is_object() && meta.contains("name")) row["name"] = meta["name"];
+    add_summary(row, json_file_or_null(it->path() / kSummaryName));
+    rows.push_back({modified, std::move(row)});
   }
+  // Newest first by id (it starts with the UTC time of the recording): renaming a scan, which
+  // touches its folder, does not move it.
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
-    return a.modified != b.modified ? a.modified > b.modified
-                                    : a.j["id"].get<std::string>() > b.j["id"].get<std::string>();
+    return a.j["id"].get<std::string>() > b.j["id"].get<std::string>();
   });
   nlohmann::json out = nlohmann::json::array();
   for (auto& r : rows) out.push_back(std::move(r.j));

@@ -29,6 +29,14 @@ class ScanStore {
   /// The files of a scan: [{"name", "size_bytes", "url"}], sorted by name.
   nlohmann::json files(const std::string& id) const;
 
+  /// The name a person gave scan `id` (scans/{id}/meta.json "name"), "" when none.
+  std::string display_name(const std::string& id) const;
+  /// Gives scan `id` the name `name` (1..80 printable characters; 400 otherwise). The id and
+  /// folder stay: nothing that names the scan (processing, downloads) changes.
+  void rename(const std::string& id, const std::string& name);
+  /// Deletes the folder of scan `id` and everything in it.
+  void remove(const std::string& id);
+
   /// scans/{id}/{name} relative to the data directory.
   std::string relative(const std::string& id, const std::string& name) const;
 
@@ -39,5 +47,6 @@ class ScanStore {
 inline constexpr const char* kRecordingName = "recording.hxs";
 inline constexpr const char* kSummaryName = "acquisition.json";
 inline constexpr const char* kReportName = "report.json";
+inline constexpr const char* kMetaName = "meta.json";
 
 }  // namespace helix::web

@@ -12,6 +12,7 @@
 #include "web/api_context.hpp"
 #include "web/http_util.hpp"
 #include "web/security.hpp"
+#include "web/static_files.hpp"
 
 #ifndef HELIX_WEB_DIR
 #define HELIX_WEB_DIR ""
@@ -119,11 +120,12 @@ Server::Server(ServerOptions options) {
   add_plan_routes(s.http, ctx);
   add_acquisition_routes(s.http, ctx);
   add_process_routes(s.http, ctx);
+  add_scan_manage_routes(s.http, ctx);
 
   // The built front end; a missing build only means there is no page, the API still works.
   std::error_code ec;
   if (!ctx.options.web_dir.empty() && std::filesystem::is_directory(ctx.options.web_dir, ec))
-    s.http.set_mount_point("/", ctx.options.web_dir);
+    add_static_routes(s.http, ctx.options.web_dir);
 }
 
 Server::~Server() {

@@ -3,6 +3,7 @@ helix_test(test_web_security SOURCES test_web_security.cpp LIBS helix_web)
 helix_test(test_web_geometry SOURCES test_web_geometry.cpp LIBS helix_web)
 helix_test(test_web_acquire SOURCES test_web_acquire.cpp LIBS helix_web)
 helix_test(test_web_process SOURCES test_web_process.cpp LIBS helix_web)
+helix_test(test_web_static SOURCES test_web_static.cpp LIBS helix_web)
 
 # Browser tests of the page (web/tests/*.test.mjs): node's test runner drives Debian's chromium
 # headless through playwright-core against a real `helixscan serve`. scripts/install-deps.sh

@@ -75,7 +75,10 @@ test('the page loads its modules from helixscan itself, no CDN', async () => {
   await page.goto(`${server.base}/`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 15000 });
   assert.deepEqual(external, []);
-  const three = await fetch(`${server.base}/vendor/three/three.module.js`);
+  // three.js under its versioned vendor directory, as the import map names it.
+  const map = await page.evaluate(() => JSON.parse(document.querySelector('script[type=importmap]').textContent).imports);
+  assert.match(map.three, /^\.\/vendor\/three-\d+\.\d+\.\d+-[0-9a-f]{10}\/three\.module\.js$/);
+  const three = await fetch(new URL(map.three, `${server.base}/`));
   assert.equal(three.status, 200);
   assert.deepEqual(pageErrors, []);
 });

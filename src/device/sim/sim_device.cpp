@@ -25,7 +25,15 @@ SimDevice::~SimDevice() {
 }
 
 void SimDevice::open() {
+  if (!open_) opened_wall_ = std::chrono::steady_clock::now();
   open_ = true;
+}
+
+double SimDevice::powered_now_s() const {
+  if (pacing_ == Pacing::real_time && open_)
+    return options_.powered_s +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - opened_wall_).count();
+  return options_.powered_s + sim_time_s_.load();
 }
 
 void SimDevice::configure(const AcquisitionParams& params) {
@@ -51,7 +59,10 @@ void SimDevice::start() {
   if (!configured_) throw Error::device(name(), "start before configure");
   join_producer();
   // "Set sampling time" and "start continuously reading": a fresh sampling run every start().
-  sim_ = std::make_unique<SimRig>(*sensor_, rig_, params_, options_, *library_);
+  // In real time the sensor has warmed since open(); the run starts from that temperature.
+  SimOptions run = options_;
+  if (pacing_ == Pacing::real_time) run.powered_s = powered_now_s();
+  sim_ = std::make_unique<SimRig>(*sensor_, rig_, params_, run, *library_);
   consumer_ready_s_ = 0.0;
   produced_ = 0;
   sim_time_s_ = 0.0;
@@ -171,7 +182,7 @@ DeviceStatus SimDevice::status() const {
   s.finished = started_ && b.drained;
   s.temperature_c =
       WarmupModel{options_.room_temperature_c, rig_.temperature_set_point_c}.temperature_c(
-          options_.powered_s + sim_time_s_.load());
+          powered_now_s());
   s.delivered_samples = b.delivered;
   s.lost_samples = b.lost;
   s.buffered_samples = b.buffered;

@@ -62,6 +62,9 @@ class SimDevice final : public Device {
   bool read_fast(SampleBlock& out);
   bool read_real_time(SampleBlock& out, std::chrono::milliseconds timeout);
   void publish();
+  /// How long the sensor has been powered now: in real time since open() on the wall clock (a
+  /// cold sensor warms while the rig stands open, 2.4.2), as fast as possible on the rig's clock.
+  double powered_now_s() const;
 
   std::shared_ptr<const BeamSensor> sensor_;
   const RigProfile rig_;
@@ -84,6 +87,7 @@ class SimDevice final : public Device {
   std::condition_variable producer_wake_;
   bool stop_requested_ = false;
   std::chrono::steady_clock::time_point start_wall_;
+  std::chrono::steady_clock::time_point opened_wall_;
 
   std::atomic<std::uint64_t> produced_{0};
   std::atomic<double> sim_time_s_{0.0};

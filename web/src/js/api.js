@@ -17,7 +17,18 @@ export class ApiError extends Error {
     super(message);
     this.status = status;
     this.body = body;
+    this.where = body?.error?.where || '';
+    // The parameter a message names ("parameter 'stepsize' (--stepsize) is 0, …"), when `where`
+    // is only the request part ("params", "triangulate").
+    this.key = /parameter '([A-Za-z0-9_]+)'/.exec(message)?.[1] || '';
   }
+}
+
+/** The server's message without the "WHERE: " it already starts with (shown beside WHERE). */
+export function bareMessage(message, where) {
+  let text = message;
+  while (where && text.startsWith(`${where}: `)) text = text.slice(where.length + 2);
+  return text;
 }
 
 async function check(response) {
@@ -28,7 +39,7 @@ async function check(response) {
     body = await response.json();
     message = body.error?.message || body.message || (typeof body.error === 'string' ? body.error : message);
   } catch { /* not JSON */ }
-  throw new ApiError(response.status, message, body);
+  throw new ApiError(response.status, bareMessage(message, body?.error?.where), body);
 }
 
 export async function getJson(path) {
@@ -49,9 +60,24 @@ export async function deleteJson(path) {
   return response.json();
 }
 
+/** A raw upload (a file into the data directory): the body as it is, not JSON. */
+export async function postBytes(path, bytes) {
+  const response = await check(await fetch(withToken(path), {
+    method: 'POST', headers: headers({ 'Content-Type': 'application/octet-stream' }), body: bytes,
+  }));
+  return response.json();
+}
+
 export async function getBinary(path) {
   const response = await check(await fetch(withToken(path), { headers: headers() }));
   return response.arrayBuffer();
+}
+
+let tables = null;
+/** GET /api/params, asked once per page: every panel builds its form from it. */
+export function paramTables() {
+  tables ??= getJson('/api/params').catch((e) => { tables = null; throw e; });
+  return tables;
 }
 
 /** A URL for links (downloads) and EventSource, which cannot send headers. */

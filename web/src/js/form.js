@@ -38,7 +38,32 @@ export function buildForm(container, table, idPrefix, { captions = {}, onChange 
     if (entry.kind === 'boolean') return input.checked;
     if (entry.kind === 'choice' || entry.kind === 'text') return input.value;
     if (input.value.trim() === '') return undefined;
-    return entry.kind === 'integer' ? Number.parseInt(input.value, 10) : Number(input.value);
+    // Number, not parseInt: 1.5 samples goes to the server as 1.5 and is refused, not truncated.
+    return Number(input.value);
+  }
+
+  /** What the page itself can tell is wrong before asking the server: [{key, message}]. */
+  function problems({ skip = [] } = {}) {
+    const out = [];
+    for (const [key, { input, entry }] of rows) {
+      if (skip.includes(key) || input.disabled || entry.kind === 'boolean' || entry.kind === 'choice' || entry.kind === 'text') continue;
+      // A number input holding "1e" or "--" reports an empty value but a bad input.
+      if (input.validity?.badInput) out.push({ key, message: 'not a number' });
+      else if (input.value.trim() === '') out.push({ key, message: 'enter a value' });
+      else if (!Number.isFinite(Number(input.value))) out.push({ key, message: 'not a number' });
+      else if (entry.kind === 'integer' && !Number.isInteger(Number(input.value))) out.push({ key, message: `a whole number${entry.unit ? ' of ' + entry.unit : ''}, got ${input.value}` });
+    }
+    return out;
+  }
+
+  /** The row an API error belongs to: its CLI flag or key as `where`, or the key its message names. */
+  function rowOf(where, key) {
+    for (const [k, row] of rows) {
+      const flag = row.entry.flag;
+      if (where && (where === `--${flag}` || where === k || where === flag)) return k;
+      if (key && key === k) return k;
+    }
+    return null;
   }
 
   return {
@@ -58,17 +83,36 @@ export function buildForm(container, table, idPrefix, { captions = {}, onChange 
       if (row.entry.kind === 'boolean') row.input.checked = Boolean(v);
       else row.input.value = v;
     },
-    /** Marks the row whose CLI flag or key is `where` invalid with `message`; clears the others. */
-    markInvalid(where, message) {
-      for (const { input, hint, entry } of rows.values()) {
-        const hit = where && (where === `--${entry.flag}` || where === entry.key || where === entry.flag);
-        input.classList.toggle('invalid', Boolean(hit));
-        if (hit) { hint.textContent = message; hint.classList.add('bad'); } else hint.classList.remove('bad');
+    problems,
+    rowOf,
+    /**
+     * Marks the rows of `marks` ([{key, message}]) invalid, the message beside each field, and
+     * clears the others. Returns how many rows were marked.
+     */
+    markRows(marks) {
+      const byKey = new Map(marks.map((m) => [m.key, m.message]));
+      for (const [key, { input, hint }] of rows) {
+        const message = byKey.get(key);
+        input.classList.toggle('invalid', message !== undefined);
+        input.setAttribute('aria-invalid', String(message !== undefined));
+        if (message !== undefined) { hint.textContent = message; hint.classList.add('bad'); } else if (hint.classList.contains('bad')) {
+          hint.textContent = '';
+          hint.classList.remove('bad');
+        }
       }
+      return byKey.size;
     },
-    clearInvalid() {
-      for (const { input, hint } of rows.values()) { input.classList.remove('invalid'); hint.classList.remove('bad'); }
+    /** Marks the row an API error belongs to (see rowOf); true when one was found. */
+    markInvalid(where, message, key = '') {
+      const hit = rowOf(where, key);
+      this.markRows(hit ? [{ key: hit, message }] : []);
+      return Boolean(hit);
     },
+    /** Marks the row of ApiError `error` (or clears all); true when the error had a row here. */
+    markError(error) {
+      return this.markInvalid(error?.where, error?.message, error?.key);
+    },
+    clearInvalid() { this.markRows([]); },
   };
 }
 

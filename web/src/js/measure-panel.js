@@ -30,8 +30,9 @@ export function initMeasurePanel(panel) {
 
   const setEnabled = (enabled) => { for (const b of buttons) b.disabled = !enabled; };
   setEnabled(false);
-  on('device', (device) => setEnabled(Boolean(device)));
-  on('sampling', (running) => setEnabled(!running && Boolean(state.device)));
+  on('device', (device) => setEnabled(Boolean(device) && !device.in_use));
+  on('sampling', (running) => { setEnabled(!running && Boolean(state.device)); if (running && waiting) stopWaiting(); });
+  on('device', () => { if (waiting) { stopWaiting(); warmBar.hidden = true; } });
 
   async function run(task) {
     try { await task(); } catch (error) { say(error.message, true); }
@@ -53,20 +54,31 @@ export function initMeasurePanel(panel) {
     return r;
   }
 
-  // Polls the temperature every 2 s until the sensor reaches its set point (2.4.2: 10–15 min).
+  const stopWaiting = () => { clearInterval(waiting); waiting = null; waitButton.textContent = 'Wait until warm'; };
+
+  // Polls the temperature every 2 s until the sensor reaches its set point (2.4.2: 10–15 min),
+  // with the time left estimated from the rise so far. The virtual rig warms on the wall clock
+  // while it stands open in real time; as fast as possible its clock runs only while sampling.
   async function toggleWait() {
-    if (waiting) { clearInterval(waiting); waiting = null; waitButton.textContent = 'Wait until warm'; warmBar.hidden = true; return; }
+    if (waiting) { stopWaiting(); warmBar.hidden = true; return; }
     const first = await measureTemperature();
     if (first.warm) { say('sensor is warm'); return; }
-    const start = first.temperature_c;
+    if (state.device?.as_fast_as_possible) {
+      say('as fast as possible the rig\'s clock runs only while sampling: the sensor cannot warm while waiting; open it in real time to wait', true);
+      return;
+    }
+    const start = { t: performance.now(), c: first.temperature_c };
     warmBar.hidden = false;
     waitButton.textContent = 'Stop waiting';
     waiting = setInterval(async () => {
       try {
         const r = await measureTemperature();
-        warmBar.value = Math.max(0, Math.min(1, (r.temperature_c - start) / Math.max(0.1, r.set_point_c - start)));
-        if (r.warm) { clearInterval(waiting); waiting = null; waitButton.textContent = 'Wait until warm'; say('sensor is warm: sampling may start'); }
-      } catch (error) { say(error.message, true); }
+        warmBar.value = Math.max(0, Math.min(1, (r.temperature_c - start.c) / Math.max(0.1, r.set_point_c - start.c)));
+        const rise = (r.temperature_c - start.c) / ((performance.now() - start.t) / 1000);  // °C/s
+        const left = rise > 0 ? (r.set_point_c - r.temperature_c) / rise : NaN;
+        warmth.textContent += Number.isFinite(left) ? ` · about ${Math.ceil(left / 60)} min left` : '';
+        if (r.warm) { stopWaiting(); say('sensor is warm: sampling may start'); }
+      } catch (error) { stopWaiting(); say(error.message, true); }
     }, 2000);
   }
 

@@ -1,6 +1,6 @@
 // Parameters (Fig. 2.15): every acquisition field, built from the server's table, validated by the
 // planner (POST /api/plan) as the user types, with the planner's recommendations beside each field.
-import { getJson, postJson } from './api.js';
+import { paramTables, postJson } from './api.js';
 import { button, el, fmt } from './dom.js';
 import { buildForm } from './form.js';
 import { emit, on, state } from './state.js';
@@ -16,7 +16,7 @@ const CAPTIONS = {
 };
 
 export async function initParamsPanel(panel) {
-  const tables = await getJson('/api/params');
+  const tables = await paramTables();
   const table = [...tables.acquisition].sort((a, b) => rank(a.key) - rank(b.key));
   const fields = el('div', { id: 'acq-fields' });
   const auto = el('input', { id: 'sampling-time-auto', type: 'checkbox', checked: true });
@@ -48,6 +48,16 @@ export async function initParamsPanel(panel) {
     filterRows();
     const values = form.values();
     if (auto.checked) delete values.sampling_time_s;
+    // An empty or fractional field is refused here, beside it, before the planner is asked
+    // (an empty one would otherwise fall back to the default unseen).
+    const local = form.problems({ skip: auto.checked ? ['sampling_time_s'] : [] });
+    if (local.length) {
+      state.planValid = false;
+      form.markRows(local);
+      error.textContent = '';
+      emit('plan', null);
+      return null;
+    }
     try {
       const answer = await postJson('/api/plan', values);
       form.clearInvalid();
@@ -62,9 +72,8 @@ export async function initParamsPanel(panel) {
       return answer.plan;
     } catch (e) {
       state.planValid = false;
-      const where = e.body?.error?.where;
-      form.markInvalid(where, e.message);
-      error.textContent = where ? `${where}: ${e.message}` : e.message;
+      // Beside the field it names; below the form only what belongs to no field.
+      error.textContent = form.markError(e) ? '' : e.message;
       emit('plan', null);
       return null;
     }

@@ -1,4 +1,5 @@
 // Plots: RawE1 jumps along the scan, buffer fill over time, per-tour resolutions, range histogram.
+import { getJson } from './api.js';
 import { el } from './dom.js';
 import { ranges } from './geometry.js';
 import { on } from './state.js';
@@ -23,9 +24,15 @@ export function initPlotsPanel(panel) {
     if (performance.now() - live.drawn > 1000) { live.drawn = performance.now(); plotBufferFill(fill, live.t, live.f); }
   });
   on('history', (h) => plotBufferFill(fill, h.elapsed_s, h.buffer_fill.map((f) => 100 * f)));
-  on('processed', ({ report }) => {
+  on('processed', ({ scan, report }) => {
     plotJumps(jumps, report.preprocess?.jump_positions || [], report.input?.samples || 0);
     plotResolutions(res, report.resolution || []);
+    // The statistics stored with the recording (acquisition.json "history"): any scan, any tab.
+    getJson(`/api/scans/${encodeURIComponent(scan)}`).then((info) => {
+      const h = info.summary?.history;
+      if (h?.elapsed_s?.length) plotBufferFill(fill, h.elapsed_s, h.buffer_fill.map((f) => 100 * f));
+      else fill.replaceChildren(el('div', { class: 'hint' }, 'no buffer statistics were stored with this recording (recorded outside helixscan serve, or before they were)'));
+    }).catch(() => {});
   });
   on('view', ({ points }) => plotRangeHistogram(hist, ranges(points.xyz)));
 }

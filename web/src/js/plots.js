@@ -5,13 +5,27 @@ import uPlot from 'uplot';
 const WIDTH = 520;
 const HEIGHT = 200;
 
+/** uPlot's axis-size hook: the widest tick label in pixels plus the ticks and a gap. */
+function yAxisSize(u, values, axisIdx, cycleNum) {
+  const axis = u.axes[axisIdx];
+  if (cycleNum > 1) return axis._size;  // settled: keeps uPlot's size loop from oscillating
+  let size = axis.ticks.size + axis.gap;
+  const longest = (values ?? []).reduce((a, v) => (String(v).length > a.length ? String(v) : a), '');
+  if (longest) {
+    u.ctx.font = axis.font[0];
+    size += u.ctx.measureText(longest).width / devicePixelRatio;
+  }
+  return Math.ceil(size) + 4;
+}
+
 function makePlot(container, title, series, data, opts = {}) {
   container.replaceChildren();
   return new uPlot({
     title, width: container.clientWidth || WIDTH, height: HEIGHT,
     scales: { x: { time: false } },
     series: [{ label: series[0] }, ...series.slice(1).map((s) => (typeof s === 'string' ? { label: s, stroke: '#4aa3ff', width: 1.5 } : s))],
-    axes: [{ stroke: '#aaa', grid: { stroke: '#333' } }, { stroke: '#aaa', grid: { stroke: '#333' } }],
+    // The y axis as wide as its longest label ("12,345"), so no label is clipped.
+    axes: [{ stroke: '#aaa', grid: { stroke: '#333' } }, { stroke: '#aaa', grid: { stroke: '#333' }, size: yAxisSize }],
     ...opts,
   }, data, container);
 }

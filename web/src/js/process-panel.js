@@ -1,7 +1,7 @@
 // PROCESS DATA: the processing stages' parameters (stepsize, the three constants, noise method,
 // segmentation method and its parameters, line fitting), built from the server's tables, run on a
 // recording; the report goes to the other panels.
-import { getJson, postJson } from './api.js';
+import { getJson, paramTables, postJson } from './api.js';
 import { button, clear, el } from './dom.js';
 import { buildForm } from './form.js';
 import { emit, on, say, state } from './state.js';
@@ -10,7 +10,7 @@ const STAGES = [['triangulate', 'Triangulation (3.3.2.4)'], ['noise', 'Noisy poi
   ['sharp_features', 'Sharp edges and corners']];
 
 export async function initProcessPanel(panel) {
-  const tables = await getJson('/api/params');
+  const tables = await paramTables();
   const scanSelect = el('select', { id: 'process-scan', 'aria-label': 'recording to process' });
   const run = button('process-data', 'PROCESS DATA', () => process().catch(fail), { class: 'primary', disabled: true });
   panel.append(el('div', { class: 'row' }, el('label', { for: 'process-scan' }, 'Recording'), scanSelect));
@@ -31,11 +31,23 @@ export async function initProcessPanel(panel) {
   const timing = el('div', { id: 'process-status', class: 'hint' });
   panel.append(el('div', { class: 'row' }, run), timing);
 
+  // A stage's error goes beside its field (ApiError.key: the parameter its message names).
   function fail(error) {
     say(error.message, true);
-    const where = error.body?.error?.where;
-    if (where) for (const form of Object.values(forms)) form.markInvalid(where, error.message);
+    const all = [...Object.values(forms), ...(lineForm ? [lineForm] : [])];
+    const marked = all.map((form) => form.markError(error)).some(Boolean);
+    timing.textContent = marked ? '' : error.message;
+    timing.classList.toggle('bad', !marked);
     run.disabled = !scanSelect.value;
+  }
+
+  /** Empty or fractional fields marked beside themselves; true when there were any. */
+  function markLocalProblems() {
+    let count = 0;
+    for (const form of Object.values(forms)) count += form.markRows(form.problems());
+    if (lineForm && lineFit.checked) count += lineForm.markRows(lineForm.problems());
+    if (count) say('fix the marked processing parameters first', true);
+    return count > 0;
   }
 
   async function refreshScans(select) {
@@ -52,6 +64,7 @@ export async function initProcessPanel(panel) {
   async function process() {
     const scan = scanSelect.value;
     if (!scan) throw new Error('no recording to process: start sampling first');
+    if (markLocalProblems()) return;
     const body = {};
     for (const [stage, form] of Object.entries(forms)) { form.clearInvalid(); body[stage] = form.values(); }
     if (lineForm) body.line_fit = lineFit.checked ? lineForm.values() : false;
@@ -60,6 +73,7 @@ export async function initProcessPanel(panel) {
     const t0 = performance.now();
     const report = await postJson(`/api/scans/${encodeURIComponent(scan)}/process`, body);
     run.disabled = false;
+    timing.classList.remove('bad');
     timing.textContent = `processed in ${Math.round(performance.now() - t0)} ms: ${report.preprocess?.points ?? '?'} points, ` +
       `${report.objects?.length ?? 0} objects, ${report.mesh?.triangles ?? 0} triangles`;
     state.result = { scan, report, lineFit: Boolean(body.line_fit), triangulate: body.triangulate };
@@ -68,8 +82,33 @@ export async function initProcessPanel(panel) {
     refreshScans(scan).catch(() => {});
   }
 
+  /** Shows scan `scan` as processed from its stored report (a reload, the scans manager). */
+  async function showProcessed(scan) {
+    const report = await getJson(`/api/scans/${encodeURIComponent(scan)}/report`);
+    if ([...scanSelect.options].some((o) => o.value === scan)) scanSelect.value = scan;
+    timing.classList.remove('bad');
+    timing.textContent = `processed: ${report.preprocess?.points ?? '?'} points, ${report.objects?.length ?? 0} objects, ${report.mesh?.triangles ?? 0} triangles`;
+    state.result = { scan, report, lineFit: Boolean(report.line_fit), triangulate: triangulateOf(report) };
+    emit('processed', state.result);
+  }
+
   on('recorded', ({ scan }) => refreshScans(scan).catch(fail));
   on('sampling', (running) => { run.disabled = running || !scanSelect.value; });
   await refreshScans();
-  return { forms, triangulateTable: tables.triangulate };
+  /** Processes scan `scan` with the form's parameters (the scans manager's "open" of a scan
+   * whose geometry is not kept since the server started). */
+  async function processScan(scan) {
+    await refreshScans(scan);
+    scanSelect.value = scan;
+    await process();
+  }
+  return { forms, triangulateTable: tables.triangulate, refreshScans, show: showProcessed, processScan };
+}
+
+/** The triangulation parameters a report was meshed with (stepsize and the three constants). */
+function triangulateOf(report) {
+  const m = report.mesh || {};
+  const out = {};
+  for (const key of ['stepsize', 'horconst', 'verconst', 'diaconst']) if (m[key] !== undefined) out[key] = m[key];
+  return out;
 }

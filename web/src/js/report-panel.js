@@ -1,12 +1,17 @@
 // The processing report (helixscan.report/1, SPEC §4.1): the headline numbers and the full JSON.
+// It follows the scan: read again from the server after a re-mesh (report.json is rewritten),
+// and the mesh the view shows (of the points or of the line-fitted points) has its own row.
+import { getJson } from './api.js';
 import { el, fmt } from './dom.js';
-import { on } from './state.js';
+import { on, say, state } from './state.js';
 
 export function initReportPanel(panel) {
   const summary = el('div', { id: 'report-summary' });
+  const shown = el('div', { class: 'result' }, el('span', {}, 'mesh shown'), el('span', { id: 'report-mesh-shown' }, '—'));
   const raw = el('pre', { id: 'report-json', class: 'report' });
-  panel.append(summary, el('details', {}, el('summary', {}, 'report.json'), raw));
-  on('processed', ({ report }) => {
+  panel.append(summary, shown, el('details', {}, el('summary', {}, 'report.json'), raw));
+
+  function showReport(report) {
     const p = report.preprocess || {};
     const rows = [
       ['input', `${report.input?.path ?? '—'} (${report.input?.format ?? '?'}, ${fmt(report.input?.samples)} samples)`],
@@ -18,5 +23,18 @@ export function initReportPanel(panel) {
     ];
     summary.replaceChildren(...rows.map(([k, v]) => el('div', { class: 'result' }, el('span', {}, k), el('span', { id: `report-${k}` }, v))));
     raw.textContent = JSON.stringify(report, null, 2);
+  }
+
+  on('processed', ({ report }) => { showReport(report); shown.lastChild.textContent = '—'; });
+  on('remeshed', async () => {
+    if (!state.result) return;
+    try {
+      const report = await getJson(`/api/scans/${encodeURIComponent(state.result.scan)}/report`);
+      state.result.report = report;
+      showReport(report);
+    } catch (error) { say(error.message, true); }
+  });
+  on('mesh-shown', ({ variant, mesh }) => {
+    shown.lastChild.textContent = `${variant === 'line_fit' ? 'of the line-fitted points' : 'of the points'}: stepsize ${mesh.stepsize}, ${fmt(mesh.vertices)} vertices, ${fmt(mesh.triangles)} triangles`;
   });
 }

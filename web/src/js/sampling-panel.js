@@ -81,6 +81,11 @@ export function initSamplingPanel(panel) {
   async function begin() {
     if (state.validateParams) await state.validateParams();
     if (!state.planValid) throw new Error('fix the parameters first');
+    // The page said "wait before sampling": going on is the user's choice, asked for.
+    if (state.measured.warm === false && !window.confirm(`The sensor is not warm yet (${fmt(state.measured.temperature_c, 1)} °C): its ranges drift until it is (2.4.2). Start sampling anyway?`)) {
+      say('sampling not started: the sensor is still warming up');
+      return;
+    }
     preview.clear();
     shownTours.clear();
     emit('sampling-start');
@@ -100,8 +105,7 @@ export function initSamplingPanel(panel) {
 
   async function finish(data) {
     const s = data.summary || {};
-    summary.textContent = `finished: received ${fmt(s.received)}, written ${fmt(s.written)}, dropped ${fmt(s.dropped)}, ` +
-      `gaps ${fmt(s.gaps)}, jumps ${fmt(s.jumps)}, tours ${fmt(s.tours)}, actual ${fmt(s.actual_sample_rate_hz, 2)} samples/s → ${s.output || ''}`;
+    showSummary(s);
     const last = await getJson('/api/acquisition');
     showStats({ ...last.stats, finished: true });
     setSampling(false);
@@ -112,11 +116,23 @@ export function initSamplingPanel(panel) {
     getJson('/api/acquisition/history').then((h) => emit('history', h)).catch(() => {});
   }
 
-  // A reloaded page re-attaches to an acquisition still running (the stream replays its tours).
+  function showSummary(s) {
+    summary.textContent = `finished: received ${fmt(s.received)}, written ${fmt(s.written)}, dropped ${fmt(s.dropped)}, ` +
+      `gaps ${fmt(s.gaps)}, jumps ${fmt(s.jumps)}, tours ${fmt(s.tours)}, actual ${fmt(s.actual_sample_rate_hz, 2)} samples/s → ${s.output || ''}`;
+  }
+
+  // A reloaded page re-attaches to an acquisition still running (the stream replays its tours)
+  // or shows how the last one ended.
   getJson('/api/acquisition').then((a) => {
-    if (!a.stats?.running) return;
+    if (!a.scan) return;  // nothing started since the server started
     state.recording = a.scan;
-    setSampling(true);
-    listen();
-  }).catch(() => { /* 404: nothing started since the server started */ });
+    if (a.running) {
+      setSampling(true);
+      listen();
+      return;
+    }
+    showStats({ ...a.stats, finished: true });
+    if (a.summary) showSummary(a.summary);
+    getJson('/api/acquisition/history').then((h) => emit('history', h)).catch(() => {});
+  }).catch(fail);
 }

@@ -13,8 +13,16 @@ export function initTopViewPanel(panel) {
 
   function draw() {
     if (!points) return;
-    const wanted = Math.max(0, Math.min(points.rows - 1, Number.parseInt(tour.value, 10) || 0));
     tour.max = String(Math.max(0, points.rows - 1));
+    const wanted = Number(tour.value);
+    // A tour the scan does not have is said so, not replaced by the nearest one.
+    const bad = tour.value.trim() === '' || !Number.isInteger(wanted) || wanted < 0 || wanted >= points.rows;
+    tour.classList.toggle('invalid', bad);
+    info.classList.toggle('bad', bad);
+    if (bad) {
+      info.textContent = `no tour ${tour.value || '(empty)'}: this scan has tours 0…${points.rows - 1}`;
+      return;
+    }
     const xs = [];
     const zs = [];
     const noisy = [];

@@ -1,5 +1,5 @@
-// GET VIEW: the processed scan in three.js — points, mesh or both, coloured by amplitude, segment
-// or noise; stepsize and the three constants re-mesh the kept grid without re-sampling.
+// GET VIEW: the processed scan in three.js — points, mesh or both, coloured by amplitude, segment,
+// noise or height; stepsize and the three constants re-mesh the kept grid without re-sampling.
 import { getBinary, postJson } from './api.js';
 import { button, el, fmt } from './dom.js';
 import { fillColors } from './colors.js';
@@ -13,20 +13,26 @@ export function initViewPanel(panel, triangulateTable) {
   const display = el('select', { id: 'view-display', 'aria-label': 'display' },
     ['points', 'mesh', 'both'].map((v) => el('option', { value: v, selected: v === 'both' }, v)));
   const color = el('select', { id: 'view-color', 'aria-label': 'colour by' },
-    [['amplitude', 'amplitude (grayscale)'], ['segment', 'segment'], ['noise', 'noise (violet)']].map(([v, t]) => el('option', { value: v }, t)));
+    [['amplitude', 'amplitude (grayscale)'], ['segment', 'segment'], ['noise', 'noise (violet)'], ['height', 'height']].map(([v, t]) => el('option', { value: v }, t)));
   const variant = el('select', { id: 'view-variant', 'aria-label': 'mesh variant' },
     el('option', { value: '' }, 'mesh of the points'), el('option', { value: 'line_fit' }, 'mesh of the line-fitted points'));
   const reset = button('view-reset', 'reset camera', () => viewer.frame());
   const meshBox = el('div', { id: 'view-mesh-params' });
   const remesh = button('view-remesh', 'RE-MESH', () => remeshNow().catch(fail), { disabled: true });
   const info = el('div', { id: 'view-info', class: 'hint' });
+  const perf = el('div', { id: 'view-perf', class: 'hint' });
   const box = el('div', { id: 'view-3d', class: 'canvas3d' });
   panel.append(
     el('div', { class: 'row' }, getView, el('label', {}, 'show ', display), el('label', {}, 'colour by ', color), variant, reset),
-    box, info,
+    box, info, perf,
     el('h3', {}, 'Re-mesh without re-sampling (stepsize, horconst, verconst, diaconst)'), meshBox,
     el('div', { class: 'row' }, remesh));
   const viewer = new Viewer3D(box);
+  // What is drawn this frame and what it cost (a large cloud is decimated while orbiting).
+  viewer.onFrame = (v) => {
+    const c = v.counts();
+    perf.textContent = `drawn: ${fmt(c.points)} points · ${fmt(c.triangles)} triangles · frame ${fmt(v.frameMs, 1)} ms${v.moving ? ' (moving: decimated)' : ''}`;
+  };
   const meshForm = triangulateTable ? buildForm(meshBox, triangulateTable, 'view-tri', { onChange: schedule }) : null;
   let points = null;
   let mesh = null;
@@ -60,6 +66,7 @@ export function initViewPanel(panel, triangulateTable) {
     const scan = encodeURIComponent(state.result.scan);
     const query = variant.value ? `?variant=${variant.value}` : '';
     mesh = decodeMesh(await getBinary(`/api/scans/${scan}/mesh.bin${query}`));
+    emit('mesh-shown', { scan: state.result.scan, variant: variant.value || 'points', mesh });
   }
 
   async function load() {
@@ -91,13 +98,13 @@ export function initViewPanel(panel, triangulateTable) {
 
   async function remeshOnce() {
     if (!state.result || !meshForm) return;
-    meshForm.clearInvalid();
+    if (meshForm.markRows(meshForm.problems())) return;
     const scan = encodeURIComponent(state.result.scan);
     try {
       const answer = await postJson(`/api/scans/${scan}/mesh`, { triangulate: meshForm.values() });
       if (state.result.report) state.result.report.mesh = answer.mesh;
     } catch (error) {
-      meshForm.markInvalid(error.body?.error?.where, error.message);
+      meshForm.markError(error);
       throw error;
     }
     await loadMesh();
@@ -115,5 +122,5 @@ export function initViewPanel(panel, triangulateTable) {
     if (!result.lineFit) variant.value = '';
     if (meshForm) for (const [key, value] of Object.entries(result.triangulate || {})) meshForm.set(key, value);
   });
-  return { viewer };
+  return { viewer, load };
 }
