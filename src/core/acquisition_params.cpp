@@ -54,6 +54,20 @@ double sampling_time_for_vertical_range_s(double vertical_range_deg, double mirr
   return mirror_turn_deg / (mirror_speed_deg_min / 60.0);
 }
 
+void check_sample_rate(double hz, const RigProfile& rig) {
+  if (!(hz >= rig.sample_rate_min_hz && hz <= rig.sample_rate_max_hz))
+    throw Error::usage("--sample-rate", "sample rate " + format_number(hz) +
+                                            " Hz is outside the interface's [" +
+                                            format_number(rig.sample_rate_min_hz) + ", " +
+                                            format_number(rig.sample_rate_max_hz) + "] Hz");
+}
+
+void check_sample_rate_json(const nlohmann::json& j, const RigProfile& rig) {
+  if (!j.is_object()) return;
+  auto it = j.find("sample_rate_hz");
+  if (it != j.end() && it->is_number()) check_sample_rate(it->get<double>(), rig);
+}
+
 void validate(const AcquisitionParams& p, const RigProfile& rig) {
   const auto& table = AcquisitionParams::params();
   auto fail = [](const std::string& flag, const std::string& what) {
@@ -62,10 +76,7 @@ void validate(const AcquisitionParams& p, const RigProfile& rig) {
   auto num = [](double v) { return format_number(v); };
   // The rig's own range first: it is the one that applies (the table's [1, 1e7] Hz only bounds
   // any interface).
-  if (!(p.sample_rate_hz >= rig.sample_rate_min_hz && p.sample_rate_hz <= rig.sample_rate_max_hz))
-    fail("sample-rate", "sample rate " + num(p.sample_rate_hz) + " Hz is outside the interface's [" +
-                            num(rig.sample_rate_min_hz) + ", " + num(rig.sample_rate_max_hz) +
-                            "] Hz");
+  check_sample_rate(p.sample_rate_hz, rig);
   table.validate(p);
   if (p.buffer_size_samples < rig.buffer_min_samples)
     fail("buffer-size", "buffer size " + std::to_string(p.buffer_size_samples) +

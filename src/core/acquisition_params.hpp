@@ -37,6 +37,12 @@ double sampling_time_for_vertical_range_s(double vertical_range_deg, double mirr
 /// the parameter (by its CLI flag) and the valid range. No clamping, no zeroing.
 void validate(const AcquisitionParams& p, const RigProfile& rig);
 
+/// Throws Error::usage("--sample-rate") unless `hz` is inside the rig's interface range: the range
+/// that applies, checked before the parameter table's generic [1, 1e7] Hz when reading JSON.
+void check_sample_rate(double hz, const RigProfile& rig);
+/// check_sample_rate of `j["sample_rate_hz"]` when `j` is an object holding a number there.
+void check_sample_rate_json(const nlohmann::json& j, const RigProfile& rig);
+
 nlohmann::json to_json(const AcquisitionParams& p);
 AcquisitionParams acquisition_params_from_json(const nlohmann::json& j, const std::string& source,
                                                ErrorKind kind = ErrorKind::usage);

@@ -65,6 +65,7 @@ nlohmann::json AcquisitionSession::start(const nlohmann::json& body) {
       body.contains("params") ? body.at("params") : nlohmann::json::object();
   if (!given.is_object()) throw HttpError::bad_request("params", "'params' must be a JSON object");
   AcquisitionParams params;
+  check_sample_rate_json(given, device_.rig());  // the rig's range, before the table's
   AcquisitionParams::params().apply_json(params, given, "params");
   const std::string label = body.value("name", std::string());
 

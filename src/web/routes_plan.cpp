@@ -15,6 +15,7 @@ namespace {
 
 nlohmann::json plan(const nlohmann::json& body, const RigProfile& rig) {
   acquire::PlanRequest request;
+  check_sample_rate_json(body, rig);  // the rig's range, before the table's generic one
   AcquisitionParams::params().apply_json(request.params, body, "params");
   // What the user left out, the planner derives (the recommended rate, the buffer helixscan
   // needs, the sampling time from the vertical range).

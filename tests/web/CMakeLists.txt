@@ -22,3 +22,10 @@ set_tests_properties(web_ui PROPERTIES
 add_test(NAME web_page_decoders
   COMMAND ${HELIX_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/web/tests/geometry.test.mjs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+# The page as a person uses it (issue 18): load time, reload, errors, warm-up, lit view, scans.
+add_test(NAME web_app
+  COMMAND ${HELIX_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/web/tests/app.test.mjs
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+set_tests_properties(web_app PROPERTIES
+  ENVIRONMENT "HELIXSCAN_BIN=$<TARGET_FILE:helixscan>;HELIX_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
+  TIMEOUT 600 RUN_SERIAL TRUE)

@@ -21,7 +21,7 @@ const fragmentShader = /* glsl */`
   // log2 of the view-space distance of a perspective depth-buffer value.
   float logDepth(vec2 uv) {
     float z = texture2D(tDepth, uv).x;
-    if (z >= 1.0) return 0.0;  // background: as far away as can be (an outline against it)
+    if (z >= 1.0) return 0.0;  // background
     float ndc = z * 2.0 - 1.0;
     return log2((2.0 * near * far) / (far + near - ndc * (far - near)));
   }
@@ -36,7 +36,7 @@ const fragmentShader = /* glsl */`
         float a = float(i) * 0.78539816;  // 8 neighbours around the pixel
         vec2 offset = vec2(cos(a), sin(a)) * radius * texel;
         float there = logDepth(vUv + offset);
-        sum += there == 0.0 ? 1.0 : max(0.0, here - there);
+        if (there != 0.0) sum += max(0.0, here - there);  // background neighbours add nothing
       }
       float shade = exp(-sum / 8.0 * 300.0 * strength);
       gl_FragColor = vec4(colour.rgb * shade, colour.a);

@@ -46,14 +46,20 @@ export function initScansPanel(panel, { openScan, maxBodyBytes }) {
   }
   const done = (text) => { status.textContent = text; status.classList.remove('bad'); };
 
-  const picked = () => [...table.querySelectorAll('input.scan-pick:checked')].map((c) => c.value);
-  function pickChanged() { compareButton.disabled = picked().length !== 2; }
+  // The ticks outlive a refresh of the list (another panel may refresh it meanwhile).
+  const picks = new Set();
+  const picked = () => [...picks];
+  function pickChanged(event) {
+    if (event?.target) { if (event.target.checked) picks.add(event.target.value); else picks.delete(event.target.value); }
+    compareButton.disabled = picks.size !== 2;
+  }
 
   async function refresh() {
     const { scans } = await getJson('/api/scans');
+    for (const id of [...picks]) if (!scans.some((s) => s.id === id && s.processed)) picks.delete(id);
     const head = el('tr', {}, ['', 'scan', 'date', 'device', 'samples', 'duration', 'lost', 'processed', ''].map((h) => el('th', {}, h)));
     const rows = scans.map((s) => el('tr', { dataset: { scan: s.id } },
-      el('td', {}, el('input', { type: 'checkbox', class: 'scan-pick', value: s.id, disabled: !s.processed, onchange: pickChanged, 'aria-label': `pick ${s.id}` })),
+      el('td', {}, el('input', { type: 'checkbox', class: 'scan-pick', value: s.id, disabled: !s.processed, checked: picks.has(s.id), onchange: pickChanged, 'aria-label': `pick ${s.id}` })),
       el('td', { class: 'scan-name', title: s.id }, s.name || s.id),
       el('td', {}, scanDate(s)),
       el('td', {}, s.device || '—'),

@@ -74,7 +74,7 @@ export class Viewer3D {
     let triangles = 0;
     for (const child of this.group.children) {
       if (!child.visible) continue;
-      if (child.isPoints) points += child.geometry.drawRange.count === Infinity ? child.geometry.attributes.position.count : child.geometry.drawRange.count;
+      if (child.isPoints) points += (child.geometry.index ?? child.geometry.attributes.position).count;
       else if (child.isMesh && child.material !== this.wireMaterial) triangles += (child.geometry.index?.count ?? 0) / 3;
     }
     return { points, triangles };
