@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "core/error.hpp"
@@ -343,6 +344,27 @@ TEST(SimDevice, RealTimeStopFinishesCleanly) {
   EXPECT_EQ(got, dev->produced_samples());
   EXPECT_LT(got, 300000u);
   EXPECT_TRUE(dev->status().finished);
+}
+
+// 2.4.2: a cold sensor warms from power-on. In real time the virtual rig's clock is the wall
+// clock from open() (so "wait until warm" can finish while it stands open); as fast as possible
+// it runs only while sampling, and an idle rig keeps its temperature.
+TEST(SimDevice, AColdSensorWarmsOnTheWallClockInRealTimeOnly) {
+  SimOptions o;
+  o.powered_s = 0;
+  o.room_temperature_c = 18;
+  auto real = make(std::make_shared<test::ConstantSensor>(), o, Pacing::real_time);
+  real->open();
+  const double t0 = real->status().temperature_c;
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const double t1 = real->status().temperature_c;
+  EXPECT_NEAR(t0, 18.0, 0.05);
+  EXPECT_GT(t1, t0);
+  auto fast = make(std::make_shared<test::ConstantSensor>(), o, Pacing::as_fast_as_possible);
+  fast->open();
+  const double f0 = fast->status().temperature_c;
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(fast->status().temperature_c, f0);
 }
 
 }  // namespace

@@ -291,6 +291,7 @@ test('scans manager: list, compare, rename, import, delete', async () => {
   assert.ok(a.samples > 0 && Math.abs(a.duration_s - 8) < 0.1 && a.lost_samples === 0, JSON.stringify(a));
   const row = await page.locator(`#scans-table tr[data-scan="${scanA}"]`).textContent();
   assert.match(row, new RegExp(a.samples.toLocaleString('en-US')));
+  await page.waitForSelector(`#scans-table tr[data-scan="${scanB}"] input.scan-pick:not([disabled])`);
   await page.check(`#scans-table tr[data-scan="${scanA}"] input.scan-pick`);
   await page.check(`#scans-table tr[data-scan="${scanB}"] input.scan-pick`);
   await page.click('#scans-compare');

@@ -48,18 +48,22 @@ export function initScansPanel(panel, { openScan, maxBodyBytes }) {
 
   // The ticks outlive a refresh of the list (another panel may refresh it meanwhile).
   const picks = new Set();
-  const picked = () => [...picks];
+  let processedIds = new Set();
+  const picked = () => [...picks].filter((id) => processedIds.has(id));
   function pickChanged(event) {
     if (event?.target) { if (event.target.checked) picks.add(event.target.value); else picks.delete(event.target.value); }
-    compareButton.disabled = picks.size !== 2;
+    compareButton.disabled = picked().length !== 2;
   }
+  let asked = 0;  // refreshes overlap (each panel's event asks): only the newest answer is shown
 
   async function refresh() {
+    const ticket = ++asked;
     const { scans } = await getJson('/api/scans');
-    for (const id of [...picks]) if (!scans.some((s) => s.id === id && s.processed)) picks.delete(id);
+    if (ticket !== asked) return;
+    processedIds = new Set(scans.filter((s) => s.processed).map((s) => s.id));
     const head = el('tr', {}, ['', 'scan', 'date', 'device', 'samples', 'duration', 'lost', 'processed', ''].map((h) => el('th', {}, h)));
     const rows = scans.map((s) => el('tr', { dataset: { scan: s.id } },
-      el('td', {}, el('input', { type: 'checkbox', class: 'scan-pick', value: s.id, disabled: !s.processed, checked: picks.has(s.id), onchange: pickChanged, 'aria-label': `pick ${s.id}` })),
+      el('td', {}, el('input', { type: 'checkbox', class: 'scan-pick', value: s.id, disabled: !s.processed, checked: picks.has(s.id) && s.processed, onchange: pickChanged, 'aria-label': `pick ${s.id}` })),
       el('td', { class: 'scan-name', title: s.id }, s.name || s.id),
       el('td', {}, scanDate(s)),
       el('td', {}, s.device || '—'),
