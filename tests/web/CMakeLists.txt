@@ -3,6 +3,7 @@ helix_test(test_web_security SOURCES test_web_security.cpp LIBS helix_web)
 helix_test(test_web_geometry SOURCES test_web_geometry.cpp LIBS helix_web)
 helix_test(test_web_acquire SOURCES test_web_acquire.cpp LIBS helix_web)
 helix_test(test_web_process SOURCES test_web_process.cpp LIBS helix_web)
+helix_test(test_web_static SOURCES test_web_static.cpp LIBS helix_web)
 
 # Browser tests of the page (web/tests/*.test.mjs): node's test runner drives Debian's chromium
 # headless through playwright-core against a real `helixscan serve`. scripts/install-deps.sh
@@ -21,3 +22,10 @@ set_tests_properties(web_ui PROPERTIES
 add_test(NAME web_page_decoders
   COMMAND ${HELIX_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/web/tests/geometry.test.mjs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+# The page as a person uses it (issue 18): load time, reload, errors, warm-up, lit view, scans.
+add_test(NAME web_app
+  COMMAND ${HELIX_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/web/tests/app.test.mjs
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+set_tests_properties(web_app PROPERTIES
+  ENVIRONMENT "HELIXSCAN_BIN=$<TARGET_FILE:helixscan>;HELIX_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
+  TIMEOUT 600 RUN_SERIAL TRUE)
