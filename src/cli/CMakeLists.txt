@@ -15,7 +15,7 @@ helix_library(cli
     verb_acquire.cpp
     verb_plan.cpp
     verb_measure.cpp
-  PUBLIC_DEPS helix_web helix_core helix_io helix_acquire helix_process helix_scene helix_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC_DEPS helix_web helix_core helix_io helix_acquire helix_drivers helix_process CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
 )
 
 add_executable(helixscan main.cpp)

@@ -12,12 +12,12 @@
 #include <memory>
 #include <thread>
 
-#include "acquire/device_spec.hpp"
 #include "acquire/engine.hpp"
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
 #include "core/error.hpp"
+#include "device/drivers/catalog.hpp"
 #include "io/file_util.hpp"
 
 namespace helix::cli {
@@ -69,7 +69,7 @@ class InterruptGuard {
 };
 
 struct AcquireRequest {
-  acquire::DeviceRequest device;
+  drivers::DeviceRequest device;
   AcquisitionParams params;
   acquire::AcquireOptions options;
   bool sampling_time_given = false;
@@ -97,7 +97,7 @@ std::string describe(const nlohmann::json& j) {
 int run_acquire(AcquireRequest& r) {
   if (io::lower_extension(r.options.output) != "hxs")
     throw Error::usage("-o", "output '" + r.options.output + "' must end in .hxs");
-  std::unique_ptr<Device> device = acquire::make_device(r.device);
+  std::unique_ptr<Device> device = drivers::make_device(r.device);
   AcquisitionParams& p = r.params;
   if (!r.sampling_time_given) {
     // 2.4.10: the sampling time follows from the vertical range and the mirror speed.
@@ -166,9 +166,9 @@ void add_acquire_verb(CLI::App& app, VerbResult& result) {
       "acquire",
       "Record one sampling session from a device into a .hxs recording, losing nothing (every "
       "sample is written or counted as dropped, with a gap record where); Ctrl-C stops cleanly");
-  std::string drivers;
-  for (const auto& d : acquire::device_drivers()) drivers += "; " + d;
-  cmd->add_option("--device", r->device.spec, "the device: DRIVER:ARGUMENT" + drivers)->required();
+  std::string known_drivers;
+  for (const auto& d : drivers::driver_help()) known_drivers += "; " + d;
+  cmd->add_option("--device", r->device.spec, "the device: DRIVER:ARGUMENT" + known_drivers)->required();
   cmd->add_option("-o,--output", r->options.output, "the recording to write: FILE.hxs")->required();
   cmd->add_option("--rig", r->device.rig, "rig profile: ar4000-helical (built in) or a JSON file");
   cmd->add_flag("--as-fast-as-possible", r->device.as_fast_as_possible,

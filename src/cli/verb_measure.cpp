@@ -8,12 +8,12 @@
 #include <cmath>
 #include <memory>
 
-#include "acquire/device_spec.hpp"
 #include "acquire/measure.hpp"
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
 #include "core/error.hpp"
+#include "device/drivers/catalog.hpp"
 
 namespace helix::cli {
 
@@ -21,7 +21,7 @@ namespace {
 
 struct MeasureArgs {
   std::string what;
-  acquire::DeviceRequest device;
+  drivers::DeviceRequest device;
   acquire::MeasureOptions options;
   acquire::MaxRangeOptions max_range;
   bool wait_warm = false;
@@ -59,7 +59,7 @@ int run(const MeasureArgs& a) {
   if (a.wait_warm && a.what != "temperature")
     throw Error::usage("--wait-warm",
                        "applies to 'measure temperature' only, not '" + a.what + "'");
-  auto dev = acquire::make_device(a.device);
+  auto dev = drivers::make_device(a.device);
   std::string text;
   nlohmann::json j;
   if (a.what == "temperature") {
@@ -104,9 +104,9 @@ void add_measure_verb(CLI::App& app, VerbResult& result) {
   cmd->add_option("what", a->what, "temperature | mirror-speed | scanner-speed | max-range")
       ->required()
       ->check(CLI::IsMember({"temperature", "mirror-speed", "scanner-speed", "max-range"}));
-  std::string drivers;
-  for (const auto& d : acquire::device_drivers()) drivers += "; " + d;
-  cmd->add_option("--device", a->device.spec, "the device" + drivers)->required();
+  std::string known_drivers;
+  for (const auto& d : drivers::driver_help()) known_drivers += "; " + d;
+  cmd->add_option("--device", a->device.spec, "the device" + known_drivers)->required();
   cmd->add_option("--rig", a->device.rig,
                   "rig profile: ar4000-helical or a JSON file (default: the device's own)");
   cmd->add_flag("--as-fast-as-possible", a->device.as_fast_as_possible,

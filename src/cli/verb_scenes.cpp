@@ -7,6 +7,7 @@
 
 #include "cli/common.hpp"
 #include "cli/verbs.hpp"
+#include "device/drivers/catalog.hpp"
 #include "device/sim/scene/builtin_scenes.hpp"
 #include "device/sim/scene/truth.hpp"
 
@@ -15,7 +16,7 @@ namespace helix::cli {
 namespace {
 
 int list_scenes(bool json) {
-  const auto scenes = sim::builtin_scenes();
+  const auto scenes = drivers::scenes();
   if (json) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& s : scenes) out.push_back({{"name", s.name}, {"description", s.description}});

@@ -24,7 +24,7 @@ helix_library(web
     scan_processing.cpp
     routes_process.cpp
     server.cpp
-  PUBLIC_DEPS helix_process helix_acquire helix_io helix_core PkgConfig::HTTPLIB
+  PUBLIC_DEPS helix_process helix_acquire helix_drivers helix_io helix_core PkgConfig::HTTPLIB
               nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
 )
 # The page is served from the front end's build output (web/package.json "build").

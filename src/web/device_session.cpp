@@ -1,28 +1,20 @@
 #include "web/device_session.hpp"
 
-#include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "acquire/device_spec.hpp"
 #include "core/error.hpp"
 #include "core/rig_profile.hpp"
-#include "device/sim/scene/builtin_scenes.hpp"
-#include "io/format_detect.hpp"
+#include "device/drivers/catalog.hpp"
 #include "web/http_error.hpp"
 
 namespace helix::web {
 
 namespace {
 
-bool has_driver(const std::string& name) {
-  const auto drivers = acquire::device_drivers();
-  return std::any_of(drivers.begin(), drivers.end(),
-                     [&](const std::string& d) { return d.starts_with(name + ":"); });
-}
-
 bool is_builtin_scene(const std::string& name) {
-  const auto names = sim::builtin_scene_names();
-  return std::find(names.begin(), names.end(), name) != names.end();
+  for (const auto& s : drivers::scenes())
+    if (s.name == name) return true;
+  return false;
 }
 
 nlohmann::json device_status_json(const DeviceStatus& s) {
@@ -44,28 +36,17 @@ DeviceSession::~DeviceSession() {
 
 nlohmann::json DeviceSession::list() const {
   nlohmann::json scenes = nlohmann::json::array();
-  for (const auto& s : sim::builtin_scenes())
-    scenes.push_back({{"name", s.name}, {"description", s.description}, {"spec", "sim:" + s.name}});
+  for (const auto& s : drivers::scenes())
+    scenes.push_back({{"name", s.name}, {"description", s.description}, {"spec", s.spec}});
   nlohmann::json replays = nlohmann::json::array();
-  if (has_driver("replay")) {
-    for (const auto& p : data_.list_files("", 4)) {
-      io::FileFormat f = io::FileFormat::unknown;
-      try {
-        f = io::detect_format(p.string());
-      } catch (const Error&) {
-        continue;  // unreadable: not offered
-      }
-      if (f != io::FileFormat::hxs && f != io::FileFormat::thesis_text) continue;
-      std::error_code ec;
-      const auto size = std::filesystem::file_size(p, ec);
-      const std::string rel = data_.relative(p);
-      replays.push_back({{"path", rel},
-                         {"format", io::to_string(f)},
-                         {"size_bytes", ec ? 0 : size},
-                         {"spec", "replay:" + rel}});
-    }
+  for (const auto& f : drivers::replay_files(data_.list_files("", 4))) {
+    const std::string rel = data_.relative(f.path);
+    replays.push_back({{"path", rel},
+                       {"format", io::to_string(f.format)},
+                       {"size_bytes", f.size_bytes},
+                       {"spec", "replay:" + rel}});
   }
-  return {{"drivers", acquire::device_drivers()}, {"scenes", scenes}, {"replays", replays}};
+  return {{"drivers", drivers::driver_help()}, {"scenes", scenes}, {"replays", replays}};
 }
 
 nlohmann::json DeviceSession::open(const nlohmann::json& body) {
@@ -73,31 +54,34 @@ nlohmann::json DeviceSession::open(const nlohmann::json& body) {
   if (spec_it == body.end() || !spec_it->is_string())
     throw HttpError::bad_request("spec", "give the device as {\"spec\": \"sim:SCENE\"}");
   const std::string spec = spec_it->get<std::string>();
-  acquire::DeviceRequest request;
+  drivers::DeviceRequest request;
   request.spec = spec;
   request.as_fast_as_possible = body.value("as_fast_as_possible", false);
   if (auto it = body.find("sim"); it != body.end() && !it->is_null())
     sim::SimOptions::params().apply_json(request.sim, *it, "sim");
 
   // A client names files relative to the data directory; the drivers would take any path.
-  const auto colon = spec.find(':');
-  const std::string driver = colon == std::string::npos ? spec : spec.substr(0, colon);
-  const std::string argument = colon == std::string::npos ? "" : spec.substr(colon + 1);
-  if (driver == "sim" && !argument.empty() && !is_builtin_scene(argument)) {
+  const drivers::ParsedSpec parsed = drivers::parse_spec(spec);
+  const std::string& argument = parsed.argument;
+  const std::string prefix = parsed.driver->prefix;
+  const drivers::ArgumentKind kind = parsed.driver->kind;
+  if (kind == drivers::ArgumentKind::scene_or_file && !argument.empty() &&
+      !is_builtin_scene(argument)) {
     const auto path = data_.resolve(argument, "spec");
     if (!std::filesystem::is_regular_file(path))
       throw HttpError::not_found("spec", "no built-in scene or scene file '" + argument + "'");
-    request.spec = "sim:" + path.string();
-  } else if (driver == "replay" && !argument.empty()) {
+    request.spec = prefix + ":" + path.string();
+  } else if (kind == drivers::ArgumentKind::file && !argument.empty()) {
     const auto path = data_.resolve(argument, "spec");
     if (!std::filesystem::is_regular_file(path))
-      throw HttpError::not_found("spec", "no replay file '" + argument + "' in the data directory");
-    request.spec = "replay:" + path.string();
+      throw HttpError::not_found(
+          "spec", "no " + prefix + " file '" + argument + "' in the data directory");
+    request.spec = prefix + ":" + path.string();
   }
 
   std::lock_guard lock(mutex_);
   if (in_use_) throw HttpError::conflict("device", "an acquisition is using the open device");
-  std::unique_ptr<Device> dev = acquire::make_device(request);
+  std::unique_ptr<Device> dev = drivers::make_device(request);
   dev->open();
   if (device_) device_->close();
   device_ = std::move(dev);

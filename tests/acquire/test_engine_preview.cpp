@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "acquire/device_spec.hpp"
+#include "device/drivers/catalog.hpp"
 #include "acquire/engine.hpp"
 #include "acquire/live_preview.hpp"
 #include "core/grid.hpp"
@@ -17,6 +17,9 @@
 
 namespace helix::acquire {
 namespace {
+
+using drivers::DeviceRequest;
+using drivers::make_device;
 
 std::string out_path(const std::string& name) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "helix-engine-preview";

@@ -11,12 +11,15 @@
 #include <utility>
 #include <vector>
 
-#include "acquire/device_spec.hpp"
+#include "device/drivers/catalog.hpp"
 #include "acquire/engine.hpp"
 #include "io/hxs_reader.hpp"
 
 namespace helix::acquire {
 namespace {
+
+using drivers::DeviceRequest;
+using drivers::make_device;
 
 std::string out_path(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

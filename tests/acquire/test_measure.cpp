@@ -6,7 +6,7 @@
 #include <fstream>
 #include <vector>
 
-#include "acquire/device_spec.hpp"
+#include "device/drivers/catalog.hpp"
 #include "acquire/measure.hpp"
 #include "core/error.hpp"
 #include "device/sim/sim_device.hpp"
@@ -14,6 +14,9 @@
 
 namespace helix::acquire {
 namespace {
+
+using drivers::DeviceRequest;
+using drivers::make_device;
 
 std::unique_ptr<Device> sim(const std::string& scene = "flat-board", sim::SimOptions o = {}) {
   DeviceRequest r;

@@ -16,3 +16,5 @@ helix_test(test_optics_model SOURCES test_optics_model.cpp LIBS helix_scene)
 helix_test(test_optics_footprint SOURCES test_optics_footprint.cpp LIBS helix_scene)
 helix_test(test_sim_parallel SOURCES test_sim_parallel.cpp LIBS helix_sim helix_scene)
 helix_test(test_replay SOURCES test_replay.cpp LIBS helix_replay helix_io)
+# The device catalog: every spec prefix, the unknown-prefix message, scene and replay listing.
+helix_test(test_catalog SOURCES test_catalog.cpp LIBS helix_drivers)
