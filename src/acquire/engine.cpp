@@ -6,10 +6,8 @@
 #include <filesystem>
 
 #include "acquire/block_queue.hpp"
-#include "acquire/durable_count.hpp"
 #include "core/error.hpp"
 #include "core/jump_counter.hpp"
-#include "io/hxs_writer.hpp"
 
 namespace helix::acquire {
 
@@ -34,8 +32,8 @@ std::string utc_now_iso8601() {
 
 }  // namespace
 
-/// State both threads touch. Counters under `mutex`; the writer, jump counter and durable count
-/// belong to the consumer thread.
+/// State both threads touch. Counters under `mutex`; the sink and the jump counter belong to the
+/// consumer thread.
 struct Acquisition::Shared {
   mutable std::mutex mutex;
   LiveStats stats;
@@ -46,14 +44,13 @@ struct Acquisition::Shared {
   Clock::time_point end;
   double last_sample_time_s = 0.0;
 
-  io::RecordingWriter writer;
+  std::unique_ptr<RecordingSink> sink;
   JumpCounter jumps;
-  DurableCount durable;
   std::uint64_t max_jump_counts = 0;
   bool clean_close = false;
   std::string device_name;
 
-  Shared(io::WriterOptions w, std::uint32_t counts_per_rev) : writer(w), jumps(counts_per_rev) {}
+  explicit Shared(std::uint32_t counts_per_rev) : jumps(counts_per_rev) {}
 };
 
 Acquisition::Acquisition(Device& device, AcquisitionParams params, AcquireOptions options)
@@ -78,22 +75,21 @@ void Acquisition::add_listener(BlockListener listener) {
 void Acquisition::start() {
   if (shared_) throw Error::usage("acquisition", "started twice");
   validate(params_, device_.rig());
-  io::WriterOptions w;
-  w.sync_on_close = options_.sync_on_close;
   auto shared =
-      std::make_unique<Shared>(w, static_cast<std::uint32_t>(device_.rig().azimuth_counts_per_rev));
+      std::make_unique<Shared>(static_cast<std::uint32_t>(device_.rig().azimuth_counts_per_rev));
   shared->device_name = device_.name();
   shared->stats.buffer_capacity = static_cast<std::uint64_t>(params_.buffer_size_samples);
 
   // 2.4.11: the output file is opened before the device is started; the header holds the rig and
   // every parameter, so the recording describes itself even if nothing else is ever written.
   io::RecordingHeader header;
-  header.start_time_utc = utc_now_iso8601();
+  if (options_.stamp_start_time) header.start_time_utc = utc_now_iso8601();
   header.device.name = device_.name();
+  header.device.properties = options_.device_properties;
   header.rig = device_.rig();
   header.acquisition = params_;
-  shared->writer.open(options_.output, header);
-  shared->durable.flushed(shared->writer.counters().bytes_flushed);
+  shared->sink =
+      open_recording_sink(options_.format, options_.output, header, options_.sync_on_close);
 
   try {
     if (!device_.status().open) device_.open();
@@ -105,7 +101,7 @@ void Acquisition::start() {
     device_.start();
   } catch (...) {
     // Nothing was sampled: leave no recording behind that looks like an empty scan.
-    shared->writer = io::RecordingWriter();
+    shared->sink.reset();
     std::error_code ignored;
     std::filesystem::remove(options_.output, ignored);
     throw;
@@ -216,7 +212,7 @@ void Acquisition::run_device() {
 
 void Acquisition::run_consumer() {
   Shared& sh = *shared_;
-  io::RecordingWriter& writer = sh.writer;
+  RecordingSink& sink = *sh.sink;
   bool listeners_on = !listeners_.empty();
   bool writing = true;
   auto last_flush = Clock::now();
@@ -227,10 +223,7 @@ void Acquisition::run_consumer() {
     } else {
       const std::uint64_t n = block.samples.size();
       try {
-        const std::uint64_t offset = writer.counters().bytes;
-        writer.append(block.first_index, block.lost_before, block.samples);
-        sh.durable.appended(offset, block.lost_before > 0, n);
-        sh.durable.flushed(writer.counters().bytes_flushed);
+        sink.append(block);
       } catch (const std::exception& e) {
         fail(StopReason::write_error, e.what());
         writing = false;
@@ -240,7 +233,7 @@ void Acquisition::run_consumer() {
         {
           std::lock_guard lock(sh.mutex);
           sh.stats.written += n;
-          sh.stats.gaps = writer.counters().gaps;
+          sh.stats.gaps = sink.gaps();
           sh.stats.jumps = sh.jumps.jumps();
           sh.stats.tours = sh.jumps.tours();
         }
@@ -259,8 +252,7 @@ void Acquisition::run_consumer() {
     }
     if (writing && seconds_since(last_flush, Clock::now()) >= options_.flush_interval_s) {
       try {
-        writer.flush();
-        sh.durable.flushed(writer.counters().bytes_flushed);
+        sink.flush();
       } catch (const std::exception& e) {
         fail(StopReason::write_error, e.what());
         writing = false;
@@ -270,8 +262,7 @@ void Acquisition::run_consumer() {
   }
   if (writing) {
     try {
-      writer.close();
-      sh.durable.flushed(writer.counters().bytes);
+      sink.close();
       std::lock_guard lock(sh.mutex);
       sh.clean_close = true;
     } catch (const std::exception& e) {
@@ -283,15 +274,9 @@ void Acquisition::run_consumer() {
     // Nowhere to write: what is still queued or arrives is counted, and the device is stopped.
     queue_->abort();
     while (!queue_->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    try {
-      writer.close();  // releases the descriptor; throws because the write failed
-    } catch (...) {
-    }
-    // The failed write may have put part of the buffer on disk: every chunk wholly before the
-    // file's end counts, exactly what a reader recovers.
-    sh.durable.flushed(writer.counters().bytes_flushed);
+    sink.abandon();
     std::lock_guard lock(sh.mutex);
-    sh.stats.written = sh.durable.durable();
+    sh.stats.written = sink.durable_samples();
   }
   std::lock_guard lock(sh.mutex);
   sh.end = Clock::now();
@@ -328,7 +313,7 @@ nlohmann::json Acquisition::wait() {
   StopReason reason = sh.failed ? sh.reason : StopReason::completed;
   if (!sh.failed && stop_requested_.load()) reason = StopReason::stop_requested;
   nlohmann::json j = {{"output", options_.output},
-                      {"format", "hxs"},
+                      {"format", to_string(options_.format)},
                       {"device", sh.device_name},
                       {"ok", !sh.failed && sh.clean_close},
                       {"stop_reason", to_string(reason)},
@@ -354,7 +339,7 @@ nlohmann::json Acquisition::wait() {
                       {"peak_buffered", s.peak_buffered},
                       {"temperature_c", s.temperature_c},
                       {"elapsed_s", s.elapsed_s},
-                      {"bytes", sh.writer.counters().bytes_flushed}};
+                      {"bytes", sh.sink->bytes_flushed()}};
   summary_ = j;
   return j;
 }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "acquire/recording_sink.hpp"
 #include "core/acquisition_params.hpp"
 #include "core/params.hpp"
 #include "device/device.hpp"
@@ -53,7 +55,13 @@ nlohmann::json to_json(const LiveStats& s);
 
 /// Engine settings that are not acquisition parameters.
 struct AcquireOptions {
-  std::string output;  ///< the .hxs recording to write
+  std::string output;  ///< the recording to write
+  RecordingFormat format = RecordingFormat::hxs;
+  /// The header's start time is the wall clock at start(); off, it is left empty, so the same
+  /// samples give the same file byte for byte (`helixscan simulate`).
+  bool stamp_start_time = true;
+  /// Driver facts for the header beside the device's name (scene, seed, ...).
+  std::map<std::string, std::string> device_properties;
   /// No block for this long (on top of the time one callback block takes at the sample rate) and
   /// the device is not finished: it has stopped delivering.
   double watchdog_s = 2.0;

@@ -17,6 +17,7 @@ using Run = std::vector<Sample>;  ///< consecutive samples, no gap inside
 constexpr auto kPoll = std::chrono::milliseconds(100);
 constexpr double kStallS = 30.0;  ///< wall time beyond the window a device may stay silent
 
+/// The table's range holds 0 for the form; a window must also be longer than nothing.
 void require_window(double window_s) {
   if (!(window_s > 0.0 && window_s <= 3600.0))
     throw Error::usage("--window", "measuring window " + format_number(window_s) +
@@ -90,6 +91,48 @@ double seconds(std::int64_t ns) {
 
 }  // namespace
 
+const ParamTable<MeasureOptions>& MeasureOptions::table() {
+  static const ParamTable<MeasureOptions> table = [] {
+    ParamTable<MeasureOptions> t("measurement");
+    t.real("window_s", "window", "s", &MeasureOptions::window_s, 0, 3600,
+           "seconds of samples to measure over");
+    return t;
+  }();
+  return table;
+}
+
+const ParamTable<WarmupOptions>& WarmupOptions::table() {
+  static const ParamTable<WarmupOptions> table = [] {
+    using W = WarmupOptions;
+    ParamTable<W> t("warm-up");
+    t.real("tolerance_c", "tolerance", "degC", &W::tolerance_c, 0, 10,
+           "--wait-warm: the sensor is warm at its set point minus this");
+    t.real("timeout_s", "timeout", "s", &W::timeout_s, 0.001, 86400,
+           "--wait-warm: device seconds to wait at most (2.4.2: 10-15 min are typical)");
+    return t;
+  }();
+  return table;
+}
+
+const ParamTable<MaxRangeOptions>& MaxRangeOptions::params() {
+  static const ParamTable<MaxRangeOptions> table = [] {
+    using M = MaxRangeOptions;
+    ParamTable<M> t("max-range measurement");
+    t.integer("neighbours", "neighbours", "samples", &M::neighbours, 1, 100,
+              "max-range: samples on each side that must see the same surface (2.4.5)");
+    t.real("tolerance_m", "agree-within", "m", &M::tolerance_m, 0, 10,
+           "max-range: a neighbour agrees within the larger of this and --agree-fraction x range");
+    t.real("tolerance_fraction", "agree-fraction", "", &M::tolerance_fraction, 0, 1,
+           "max-range: a neighbour's agreement as a fraction of the range");
+    t.integer("min_amplitude", "min-amplitude", "", &M::min_amplitude, 0, 255,
+              "max-range: weaker returns are noise (weak-flagged ones always are)");
+    t.real("margin_fraction", "filter-margin", "", &M::margin_fraction, 0, 1,
+           "max-range: the suggested --max-range filter lies this fraction above the range");
+    return t;
+  }();
+  return table;
+}
+
 double measure_temperature_c(Device& device) {
   if (!device.status().open) device.open();
   const double t = device.read_temperature_c();
@@ -100,9 +143,7 @@ double measure_temperature_c(Device& device) {
 
 WarmupResult wait_until_warm(Device& device, const WarmupOptions& options,
                              const std::function<void(double, double)>& progress) {
-  if (!(options.timeout_s > 0.0 && options.timeout_s <= 86400.0))
-    throw Error::usage("--timeout", "warm-up timeout " + format_number(options.timeout_s) +
-                                        " s is outside the valid range (0, 86400] s");
+  WarmupOptions::table().validate(options);
   WarmupResult r;
   r.set_point_c = device.rig().temperature_set_point_c;
   const double target = r.set_point_c - options.tolerance_c;
@@ -145,6 +186,7 @@ WarmupResult wait_until_warm(Device& device, const WarmupOptions& options,
 }
 
 SpeedMeasurement measure_mirror_speed(Device& device, const MeasureOptions& options) {
+  MeasureOptions::table().validate(options);
   SpeedMeasurement m;
   double time_s = 0.0;
   for (const Run& run : split_at_reference(collect(device, options.params, options.window_s))) {
@@ -168,6 +210,7 @@ SpeedMeasurement measure_mirror_speed(Device& device, const MeasureOptions& opti
 }
 
 SpeedMeasurement measure_scanner_speed(Device& device, const MeasureOptions& options) {
+  MeasureOptions::table().validate(options);
   const auto counts = static_cast<std::int64_t>(device.rig().azimuth_counts_per_rev);
   SpeedMeasurement m;
   m.whole_revolutions = true;
@@ -218,9 +261,8 @@ double measure_scanner_speed_deg_s(Device& device, double window_s) {
 
 MaxRangeResult measure_max_range(Device& device, const MeasureOptions& options,
                                  const MaxRangeOptions& mr) {
-  if (mr.neighbours < 1 || mr.neighbours > 100)
-    throw Error::usage("--neighbours", "neighbours " + std::to_string(mr.neighbours) +
-                                           " is outside the valid range [1, 100]");
+  MeasureOptions::table().validate(options);
+  MaxRangeOptions::params().validate(mr);
   AcquisitionParams params = options.params;
   params.filter_enabled = false;  // the highest range must not be cut by the filter it sets
   const std::vector<Run> runs = collect(device, params, options.window_s);

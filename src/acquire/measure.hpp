@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/acquisition_params.hpp"
+#include "core/params.hpp"
 #include "device/device.hpp"
 
 namespace helix::acquire {
@@ -15,21 +16,27 @@ namespace helix::acquire {
 /// The short sampling session a measurement runs. `params` are what the device is configured
 /// with: a virtual rig also takes its motor speeds from them; a real rig measures its own.
 struct MeasureOptions {
-  AcquisitionParams params;
-  double window_s = 2.0;  ///< sample time to measure over
+  AcquisitionParams params;  ///< its own table (AcquisitionParams::params())
+  double window_s = 2.0;
+
+  /// window_s (--window); help, unit and range written there.
+  static const ParamTable<MeasureOptions>& table();
 };
 
 /// Current sensor temperature (2.4.2). Error::device when the device reports none.
 double measure_temperature_c(Device& device);
 
 struct WarmupOptions {
-  AcquisitionParams params;   ///< the session that lets time pass (a virtual rig warms up in it)
-  double tolerance_c = 0.1;   ///< reached at set point − tolerance
-  double timeout_s = 1800.0;  ///< device time to wait at most (2.4.2: 10–15 min are typical)
+  AcquisitionParams params;  ///< the session that lets time pass (a virtual rig warms up in it)
+  double tolerance_c = 0.1;
+  double timeout_s = 1800.0;
   WarmupOptions() {
     params.sample_rate_hz = 1000.0;  // one interface chunk a second: progress, little work
     params.buffer_size_samples = 5000;
   }
+
+  /// tolerance_c (--tolerance), timeout_s (--timeout).
+  static const ParamTable<WarmupOptions>& table();
 };
 
 struct WarmupResult {
@@ -62,11 +69,14 @@ double measure_mirror_speed_deg_min(Device& device, double window_s = 2.0);
 double measure_scanner_speed_deg_s(Device& device, double window_s = 2.0);
 
 struct MaxRangeOptions {
-  int neighbours = 2;         ///< samples on each side that are looked at
-  double tolerance_m = 0.05;  ///< a neighbour agrees within max(this, fraction × range)
+  int neighbours = 2;
+  double tolerance_m = 0.05;
   double tolerance_fraction = 0.02;
-  int min_amplitude = 1;          ///< weaker returns are noise (and weak-flagged ones always)
-  double margin_fraction = 0.05;  ///< the suggested max-range filter lies this far above
+  int min_amplitude = 1;
+  double margin_fraction = 0.05;
+
+  /// Every field, with its help, unit and range.
+  static const ParamTable<MaxRangeOptions>& params();
 };
 
 struct MaxRangeResult {

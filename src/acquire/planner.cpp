@@ -37,6 +37,7 @@ void require_positive(const std::string& flag, const std::string& what, double v
 }
 
 void validate_request(const PlanRequest& r, const RigProfile& rig) {
+  PlanRequest::table().validate(r);
   const AcquisitionParams& p = r.params;
   require_positive("scanner-speed", "scanner speed", p.scanner_speed_deg_s, 1e5, "deg/s");
   require_positive("mirror-speed", "mirror speed", p.mirror_speed_deg_min, 1e5, "deg/min");
@@ -46,8 +47,6 @@ void validate_request(const PlanRequest& r, const RigProfile& rig) {
   if (!(r.resolution_range_m >= 0.0 && r.resolution_range_m <= rig.sensor_max_range_m))
     fail("range", "range " + num(r.resolution_range_m) + " m is outside the valid range (0, " +
                       num(rig.sensor_max_range_m) + "] m");
-  if (!(r.rate_step_hz > 0.0))
-    throw Error::usage("planner", "rate step " + num(r.rate_step_hz) + " Hz must be positive");
   // Sample rate, buffer, threshold, min/max range: the rules every verb shares.
   AcquisitionParams checked = p;
   if (!r.sample_rate_given) checked.sample_rate_hz = rig.sample_rate_min_hz;
@@ -98,6 +97,20 @@ double expected_jump_fraction(double mean_speed_deg_s, double actual_rate_hz,
     }
   }
   return weighted / weights;
+}
+
+const ParamTable<PlanRequest>& PlanRequest::table() {
+  static const ParamTable<PlanRequest> table = [] {
+    ParamTable<PlanRequest> t("plan");
+    // The rig's sensor range bounds it further (validate_request).
+    t.real("resolution_range_m", "range", "m", &PlanRequest::resolution_range_m, 0, 1000,
+           "range at which to state the resolution (0 = at --max-range)");
+    t.real("rate_step_hz", "rate-step", "Hz", &PlanRequest::rate_step_hz, 1, 50000,
+           "recommended rates are whole multiples of this (the thesis tried steps of 1000, "
+           "Table 2.6)");
+    return t;
+  }();
+  return table;
 }
 
 Plan make_plan(const PlanRequest& request, const RigProfile& rig) {

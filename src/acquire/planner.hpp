@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/acquisition_params.hpp"
+#include "core/params.hpp"
 #include "core/rig_profile.hpp"
 
 namespace helix::acquire {
@@ -21,10 +22,12 @@ struct PlanRequest {
   bool sample_rate_given = false;
   bool buffer_size_given = false;
   bool sampling_time_given = false;
-  /// Range at which to state the resolution in metres; 0 = at params.max_range_m.
   double resolution_range_m = 0.0;
-  /// Recommended rates are whole multiples of this (the thesis tried steps of 1000, Table 2.6).
   double rate_step_hz = 1000.0;
+
+  /// resolution_range_m (--range), rate_step_hz (--rate-step); the AcquisitionParams have their
+  /// own table.
+  static const ParamTable<PlanRequest>& table();
 };
 
 struct Plan {

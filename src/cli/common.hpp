@@ -51,8 +51,10 @@ void add_param_flags(CLI::App& app, Options& o, const ParamTable<Options>& table
               def = help_number(o.*m);
             else
               def = std::to_string(o.*m);
-            auto* opt =
-                app.add_option("--" + s.flag, o.*m, help + " (default " + def + range + ")");
+            // A text without a default (a token) says nothing of one.
+            const std::string note =
+                def.empty() && range.empty() ? "" : " (default " + def + range + ")";
+            auto* opt = app.add_option("--" + s.flag, o.*m, help + note);
             if (!s.unit.empty()) opt->type_name(s.unit);
             if (s.kind == ParamKind::choice) opt->check(CLI::IsMember(s.choices));
             if (!group.empty()) opt->group(group);

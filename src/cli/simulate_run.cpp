@@ -1,171 +1,116 @@
-/// The body of `helixscan simulate` and of the demo's first step (SPEC §5, §8).
+/// The body of `helixscan simulate` and of the demo's first step (SPEC §5, §8): the virtual rig,
+/// as fast as possible, through the acquisition engine like any other device.
 
 #include "cli/simulate_run.hpp"
 
 #include <fmt/core.h>
 
-#include <algorithm>
-#include <cctype>
 #include <chrono>
-#include <filesystem>
-#include <fstream>
-#include <memory>
-#include <optional>
+#include <cstdint>
+#include <thread>
+#include <utility>
+#include <vector>
 
+#include "acquire/engine.hpp"
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
-#include "core/jump_counter.hpp"
 #include "core/rig_profile.hpp"
-#include "device/sim/scene/builtin_scenes.hpp"
+#include "device/drivers/sim_driver.hpp"
 #include "device/sim/scene/truth.hpp"
-#include "device/sim/sim_device.hpp"
-#include "io/hxs_writer.hpp"
-#include "io/thesis_text.hpp"
+#include "io/file_util.hpp"
 
 namespace helix::cli {
 
 namespace {
 
-enum class OutputKind { hxs, thesis_text };
-
-OutputKind output_kind(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".hxs") return OutputKind::hxs;
-  if (ext == ".txt") return OutputKind::thesis_text;
+acquire::RecordingFormat output_format(const std::string& path) {
+  const std::string ext = io::lower_extension(path);
+  if (ext == "hxs") return acquire::RecordingFormat::hxs;
+  if (ext == "txt") return acquire::RecordingFormat::thesis_text;
   throw Error::usage(
       "-o", "output '" + path + "' must end in .hxs (helixscan recording) or .txt (thesis text)");
 }
 
-/// Where the samples go: a recording, or the thesis' text (which has no gap records).
-class Output {
+/// The truth file lists the written samples, in the order the output holds them. The listener
+/// runs on the engine's consumer thread while the device thread is still producing (and
+/// appending to the device's truth), so it notes which stream indices were written; their truth
+/// is read once the device has finished.
+class TruthListener {
  public:
-  Output(const std::string& path, OutputKind kind, const io::RecordingHeader& header)
-      : path_(path), kind_(kind) {
-    if (kind_ == OutputKind::hxs) {
-      recording_.open(path, header);
-    } else {
-      text_.open(path, std::ios::binary | std::ios::trunc);
-      if (!text_) throw Error::device(path, "cannot create the output file");
-    }
+  void add(const SampleBlock& b) {
+    if (!b.samples.empty()) written_.push_back({b.first_index, b.samples.size()});
   }
-  void append(const SampleBlock& b) {
-    if (kind_ == OutputKind::hxs) {
-      recording_.append(b.first_index, b.lost_before, b.samples);
-    } else {
-      io::write_thesis_text(text_, b.samples, /*with_temperature=*/true, /*header=*/written_ == 0,
-                            path_);
-      if (!text_) throw Error::device(path_, "writing the thesis text failed");
-    }
-    written_ += b.samples.size();
+  void write(const sim::SimDevice& device, const sim::Scene& scene, const std::string& path) const {
+    sim::TruthWriter truth(scene);
+    const auto& t = device.truth();
+    for (const auto& [first, count] : written_)
+      for (std::uint64_t i = first; i < first + count; ++i)
+        truth.add(t[i].surface_id, t[i].true_range_m, t[i].mixed);
+    truth.write(path);
   }
-  void close() {
-    if (kind_ == OutputKind::hxs) {
-      recording_.close();
-      return;
-    }
-    if (written_ == 0) io::write_thesis_text(text_, {}, true, true, path_);  // the header at least
-    text_.close();
-    if (!text_) throw Error::device(path_, "closing the thesis text failed");
-  }
-  std::uint64_t written() const { return written_; }
 
  private:
-  std::string path_;
-  OutputKind kind_;
-  io::RecordingWriter recording_;
-  std::ofstream text_;
-  std::uint64_t written_ = 0;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> written_;  ///< first index, samples
 };
 
 }  // namespace
 
 nlohmann::json run_simulation(SimulateRequest o) {
-  const OutputKind kind = output_kind(o.output);
+  const acquire::RecordingFormat format = output_format(o.output);
   const RigProfile rig = resolve_rig_profile(o.rig);
   AcquisitionParams& p = o.params;
-  if (!o.sampling_time_given) {
-    // 2.4.10: the sampling time follows from the vertical range and the mirror speed.
-    if (!(p.mirror_speed_deg_min > 0))
-      throw Error::usage("--mirror-speed",
-                         "mirror speed must be positive to derive the sampling time from the "
-                         "vertical range (or give --sampling-time)");
-    p.sampling_time_s =
-        sampling_time_for_vertical_range_s(p.vertical_range_deg, p.mirror_speed_deg_min, rig);
-  }
+  apply_sampling_time_rule(p, o.sampling_time_given, rig, "--sampling-time");
   validate(p, rig);
-  sim::OpticsOptions::params().validate(o.optics);
-  sim::SimOptions::params().validate(o.sim);
 
-  auto optics = std::make_shared<sim::Optics>(sim::load_scene(o.scene), rig, o.optics);
-  const std::string scene_name = optics->scene().name;
-  sim::SimOptions sim_options = o.sim;
-  sim_options.keep_truth = !o.truth.empty();
-  sim::SimDevice dev(optics, rig, sim_options, sim::Pacing::as_fast_as_possible, scene_name);
-  dev.open();
-  dev.configure(p);
+  drivers::DeviceRequest request;
+  request.rig = o.rig;
+  request.as_fast_as_possible = true;
+  request.sim = o.sim;
+  request.sim.keep_truth = !o.truth.empty();
+  request.optics = o.optics;
+  drivers::SceneDevice scan = drivers::make_scene_device(o.scene, request);
+  const sim::Scene& scene = scan.optics->scene();
+  sim::SimDevice& dev = *scan.device;
 
-  io::RecordingHeader header;
-  header.device.name = dev.name();
-  header.device.properties = {{"scene", scene_name},
-                              {"scene_source", optics->scene().source},
-                              {"seed", std::to_string(o.sim.seed)}};
-  header.rig = rig;
-  header.acquisition = p;
-  Output out(o.output, kind, header);
-  std::optional<sim::TruthWriter> truth;
-  if (!o.truth.empty()) truth.emplace(optics->scene());
+  acquire::AcquireOptions options;
+  options.output = o.output;
+  options.format = format;
+  options.wait_for_room = true;  // no real-time clock: the engine waits for the disk, drops none
+  options.stamp_start_time = false;  // the same seed gives the same file, byte for byte
+  options.device_properties = {
+      {"scene", scene.name}, {"scene_source", scene.source}, {"seed", std::to_string(o.sim.seed)}};
+  acquire::Acquisition acquisition(dev, p, options);
+  TruthListener truth;
+  if (!o.truth.empty()) acquisition.add_listener([&truth](const SampleBlock& b) { truth.add(b); });
 
-  const auto t0 = std::chrono::steady_clock::now();
-  dev.start();
-  JumpCounter jumps(static_cast<std::uint32_t>(rig.azimuth_counts_per_rev));
-  std::uint64_t received = 0, dropped = 0, gaps = 0;
+  acquisition.start();
   ProgressBar bar("simulate", dev.total_samples());
-  SampleBlock block;
-  while (dev.read(block, std::chrono::milliseconds(0))) {
-    received += block.samples.size();
-    dropped += block.lost_before;
-    gaps += block.lost_before > 0;
-    jumps.add(block.samples);
-    out.append(block);
-    if (truth) {
-      // The truth file lists the written samples, in the order the output holds them.
-      const auto& t = dev.truth();
-      for (std::size_t i = 0; i < block.samples.size(); ++i) {
-        const sim::SampleTruth& st = t[block.first_index + i];
-        truth->add(st.surface_id, st.true_range_m, st.mixed);
-      }
-    }
-    bar.update(dev.produced_samples());
+  while (!acquisition.stats().finished) {
+    bar.update(acquisition.stats().received);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   bar.finish();
-  out.close();
-  if (truth) truth->write(o.truth);
-  const double elapsed_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json summary = acquisition.wait();
+  if (!summary.at("ok").get<bool>())
+    throw Error::device(o.output, summary.at("error").is_string()
+                                      ? summary.at("error").get<std::string>()
+                                      : "the recording was not closed cleanly");
+  if (!o.truth.empty()) truth.write(dev, scene, o.truth);
 
-  const nlohmann::json summary = {
-      {"output", o.output},
-      {"format", kind == OutputKind::hxs ? "hxs" : "thesis_text"},
-      {"truth", o.truth.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.truth)},
-      {"device", dev.name()},
-      {"seed", o.sim.seed},
-      {"threads", o.sim.threads},
-      {"received", received},
-      {"written", out.written()},
-      {"dropped", dropped},
-      {"gaps", gaps},
-      {"jumps", jumps.jumps()},
-      {"tours", jumps.tours()},
-      {"requested_sample_rate_hz", p.sample_rate_hz},
-      {"actual_sample_rate_hz", actual_sample_rate_hz(p.sample_rate_hz)},
-      {"sampling_time_s", p.sampling_time_s},
-      {"vertical_range_deg", p.vertical_range_deg},
-      {"temperature_c", dev.read_temperature_c()},
-      {"elapsed_s", elapsed_s},
-      {"samples_per_s", elapsed_s > 0 ? static_cast<double>(received) / elapsed_s : 0.0}};
+  // simulate's `received` has always counted the samples the rig delivered (SPEC §8), not the
+  // engine's stream positions (delivered + lost in the rig's library buffer); both are reported.
+  const double elapsed_s = summary.at("elapsed_s").get<double>();
+  const auto received = summary.at("received").get<std::uint64_t>() -
+                        summary.at("device_lost").get<std::uint64_t>();
+  summary["stream_received"] = summary.at("received");
+  summary["received"] = received;
+  summary["truth"] = o.truth.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.truth);
+  summary["seed"] = o.sim.seed;
+  summary["threads"] = o.sim.threads;
+  summary["vertical_range_deg"] = p.vertical_range_deg;
+  summary["temperature_c"] = dev.read_temperature_c();
+  summary["samples_per_s"] = elapsed_s > 0 ? static_cast<double>(received) / elapsed_s : 0.0;
   return summary;
 }
 

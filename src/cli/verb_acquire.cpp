@@ -99,15 +99,7 @@ int run_acquire(AcquireRequest& r) {
     throw Error::usage("-o", "output '" + r.options.output + "' must end in .hxs");
   std::unique_ptr<Device> device = drivers::make_device(r.device);
   AcquisitionParams& p = r.params;
-  if (!r.sampling_time_given) {
-    // 2.4.10: the sampling time follows from the vertical range and the mirror speed.
-    if (!(p.mirror_speed_deg_min > 0))
-      throw Error::usage("--mirror-speed",
-                         "mirror speed must be positive to derive the sampling time from the "
-                         "vertical range (or give --sampling-time)");
-    p.sampling_time_s = sampling_time_for_vertical_range_s(p.vertical_range_deg,
-                                                           p.mirror_speed_deg_min, device->rig());
-  }
+  apply_sampling_time_rule(p, r.sampling_time_given, device->rig(), "--sampling-time");
   // As fast as possible there is no clock to keep up with: the engine waits for its consumer.
   r.options.wait_for_room = r.device.as_fast_as_possible;
 

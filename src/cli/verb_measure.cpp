@@ -24,8 +24,8 @@ struct MeasureArgs {
   drivers::DeviceRequest device;
   acquire::MeasureOptions options;
   acquire::MaxRangeOptions max_range;
+  acquire::WarmupOptions warmup;
   bool wait_warm = false;
-  double timeout_s = acquire::WarmupOptions{}.timeout_s;
   bool json = false;
 };
 
@@ -36,8 +36,7 @@ nlohmann::json temperature(Device& dev, const MeasureArgs& a, std::string& text)
                        dev.rig().temperature_set_point_c);
     return {{"temperature_c", t}, {"set_point_c", dev.rig().temperature_set_point_c}};
   }
-  acquire::WarmupOptions w;
-  w.timeout_s = a.timeout_s;
+  acquire::WarmupOptions w = a.warmup;
   w.params.scanner_speed_deg_s = a.options.params.scanner_speed_deg_s;
   w.params.mirror_speed_deg_min = a.options.params.mirror_speed_deg_min;
   const double start = acquire::measure_temperature_c(dev);
@@ -111,15 +110,12 @@ void add_measure_verb(CLI::App& app, VerbResult& result) {
                   "rig profile: ar4000-helical or a JSON file (default: the device's own)");
   cmd->add_flag("--as-fast-as-possible", a->device.as_fast_as_possible,
                 "sim/replay: no pacing (the measurement runs in device time, not wall time)");
-  cmd->add_option("--window", a->options.window_s,
-                  "seconds of samples to measure over (default 2, range (0, 3600])")
-      ->type_name("s");
+  add_param_flags(*cmd, a->options, acquire::MeasureOptions::table());
   cmd->add_flag("--wait-warm", a->wait_warm,
                 "temperature: sample until the sensor reaches its set point, with progress");
-  cmd->add_option("--timeout", a->timeout_s,
-                  "--wait-warm: device seconds to wait at most (default 1800)")
-      ->type_name("s");
+  add_param_flags(*cmd, a->warmup, acquire::WarmupOptions::table());
   cmd->add_flag("--json", a->json, "print the result as JSON");
+  add_param_flags(*cmd, a->max_range, acquire::MaxRangeOptions::params(), "Maximum range");
   add_param_flags(*cmd, a->options.params, AcquisitionParams::params(),
                   "Acquisition (a virtual rig's motors follow the speeds)");
   add_param_flags(*cmd, a->device.sim, sim::SimOptions::params(), "Simulator");

@@ -41,9 +41,7 @@ void add_plan_verb(CLI::App& app, VerbResult& result) {
       ->description("library buffer to check (default: the one helixscan needs)");
   cmd->get_option("--sampling-time")
       ->description("sampling time (default: vertical range / (2 x mirror speed), 2.4.10)");
-  cmd->add_option("--range", a->request.resolution_range_m,
-                  "range at which to state the resolution (default: --max-range)")
-      ->type_name("m");
+  add_param_flags(*cmd, a->request, acquire::PlanRequest::table(), "Plan");
   cmd->add_option("--rig", a->rig, "rig profile: ar4000-helical (built in) or a JSON file");
   cmd->add_flag("--json", a->json, "print the plan as JSON");
   cmd->callback([&result, a, cmd] {

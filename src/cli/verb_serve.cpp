@@ -28,14 +28,7 @@ void add_serve_verb(CLI::App& app, VerbResult& result) {
   auto o = std::make_shared<web::ServerOptions>();
   CLI::App* sub = app.add_subcommand(
       "serve", "Start the web application (device, measurements, sampling, processing, 3D view)");
-  sub->add_option("--port", o->port, "TCP port (0 = any free port)")->capture_default_str();
-  sub->add_option("--bind", o->bind, "address to listen on; anything but loopback needs --token")
-      ->capture_default_str();
-  sub->add_option("--token", o->token,
-                  "secret every request must carry (Authorization: Bearer T, or ?token=T)");
-  sub->add_option("--data", o->data_dir,
-                  "the only folder the server reads and writes (created if missing)")
-      ->capture_default_str();
+  add_param_flags(*sub, *o, web::ServerOptions::params());
   sub->callback([o, &result] {
     result.exit_code = run_verb("serve", [&] {
       web::Server server(*o);

@@ -54,6 +54,17 @@ double sampling_time_for_vertical_range_s(double vertical_range_deg, double mirr
   return mirror_turn_deg / (mirror_speed_deg_min / 60.0);
 }
 
+void apply_sampling_time_rule(AcquisitionParams& p, bool sampling_time_given,
+                              const RigProfile& rig, const std::string& give_instead) {
+  if (sampling_time_given) return;
+  if (!(p.mirror_speed_deg_min > 0))
+    throw Error::usage("--mirror-speed",
+                       "mirror speed must be positive to derive the sampling time from the "
+                       "vertical range (or give " + give_instead + ")");
+  p.sampling_time_s =
+      sampling_time_for_vertical_range_s(p.vertical_range_deg, p.mirror_speed_deg_min, rig);
+}
+
 void validate(const AcquisitionParams& p, const RigProfile& rig) {
   const auto& table = AcquisitionParams::params();
   table.validate(p);

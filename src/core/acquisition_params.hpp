@@ -32,6 +32,12 @@ double actual_sample_rate_hz(double requested_rate_hz);
 /// Sampling time = vertical range / (2 × mirror speed), with the mirror factor of the rig (2.4.10).
 double sampling_time_for_vertical_range_s(double vertical_range_deg, double mirror_speed_deg_min,
                                           const RigProfile& rig);
+/// The sampling-time rule every front end applies (2.4.10): a sampling time the user gave stands;
+/// otherwise it is set from the vertical range and the mirror speed. Throws Error::usage naming
+/// --mirror-speed when that speed is not positive; `give_instead` says how the user gives the
+/// sampling time ("--sampling-time" on the command line, "sampling_time_s" in JSON).
+void apply_sampling_time_rule(AcquisitionParams& p, bool sampling_time_given,
+                              const RigProfile& rig, const std::string& give_instead);
 
 /// Every range and cross-parameter rule of SPEC §2.1 against the rig: throws Error::usage naming
 /// the parameter (by its CLI flag) and the valid range. No clamping, no zeroing.

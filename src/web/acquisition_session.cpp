@@ -72,15 +72,7 @@ nlohmann::json AcquisitionSession::start(const nlohmann::json& body) {
   auto run = std::make_unique<Run>();
   try {
     const RigProfile& rig = device.rig();
-    if (!given.contains("sampling_time_s")) {
-      if (!(params.mirror_speed_deg_min > 0))
-        throw Error::usage("--mirror-speed",
-                           "mirror speed must be positive to derive the sampling time from the "
-                           "vertical range (or give sampling_time_s)");
-      // 2.4.10: sampling time = vertical range / (2 × mirror speed).
-      params.sampling_time_s = sampling_time_for_vertical_range_s(params.vertical_range_deg,
-                                                                  params.mirror_speed_deg_min, rig);
-    }
+    apply_sampling_time_rule(params, given.contains("sampling_time_s"), rig, "sampling_time_s");
     validate(params, rig);
 
     run->scan = scans_.create(label.empty() ? device.name() : label);

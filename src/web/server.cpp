@@ -39,9 +39,23 @@ bool is_loopback_address(const std::string& a) {
   return dots == 2 && digits > 0;
 }
 
+const ParamTable<ServerOptions>& ServerOptions::params() {
+  static const ParamTable<ServerOptions> table = [] {
+    using S = ServerOptions;
+    ParamTable<S> t("server");
+    t.integer("port", "port", "", &S::port, 0, 65535, "TCP port (0 = any free port)");
+    t.text("bind", "bind", &S::bind, "address to listen on; anything but loopback needs --token");
+    t.text("token", "token", &S::token,
+           "secret every request must carry (Authorization: Bearer T, or ?token=T)");
+    t.text("data_dir", "data", &S::data_dir,
+           "the only folder the server reads and writes (created if missing)");
+    return t;
+  }();
+  return table;
+}
+
 void validate(const ServerOptions& o) {
-  if (o.port < 0 || o.port > 65535)
-    throw Error::usage("--port", "port " + std::to_string(o.port) + " is outside 0..65535");
+  ServerOptions::params().validate(o);
   if (o.bind.empty()) throw Error::usage("--bind", "the bind address is empty");
   if (!is_loopback_address(o.bind) && o.token.empty())
     throw Error::usage("--bind", "binding to '" + o.bind +

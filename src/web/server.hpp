@@ -6,17 +6,23 @@
 #include <memory>
 #include <string>
 
+#include "core/params.hpp"
+
 namespace helix::web {
 
 struct ServerOptions {
   std::string bind = "127.0.0.1";
-  int port = 8080;    ///< 0 = any free port (tests)
-  std::string token;  ///< required off loopback; when set, every request must carry it
+  int port = 8080;
+  std::string token;
   std::string data_dir = "helixscan-data";
+  // Not user options (no flag): set by tests and embedders.
   std::string web_dir;  ///< built front end; empty = the one configured at build time
   std::size_t max_body_bytes = 1 << 20;
   int threads = 48;  ///< connections served at once (each event stream holds one)
   int max_event_streams = 32;
+
+  /// bind, port, token, data_dir: the flags of `helixscan serve`, help written there.
+  static const ParamTable<ServerOptions>& params();
 };
 
 /// True for 127.x.y.z, ::1 and localhost.

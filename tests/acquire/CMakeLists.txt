@@ -9,3 +9,4 @@ target_compile_definitions(test_acquire_cli PRIVATE HELIXSCAN_BIN="$<TARGET_FILE
 add_dependencies(test_acquire_cli helixscan)
 helix_test(test_planner SOURCES test_planner.cpp LIBS helix_acquire)
 helix_test(test_measure SOURCES test_measure.cpp LIBS helix_acquire helix_drivers)
+helix_test(test_option_tables SOURCES test_option_tables.cpp LIBS helix_acquire)

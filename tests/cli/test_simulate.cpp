@@ -95,6 +95,43 @@ TEST(Simulate, SlowConsumerDropsAreCountedAndRecordedAsGaps) {
   EXPECT_EQ(rec.lost_samples(), dropped);
 }
 
+TEST(Simulate, RunsThroughTheAcquisitionEngine) {
+  // The engine's statistics are in the summary: one loop for simulate, demo and acquire.
+  const std::string hxs = temp("engine.hxs");
+  const CliRun r =
+      helixscan("simulate --scene two-objects --sampling-time 1 -o " + hxs + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("stop_reason"), "completed");
+  EXPECT_TRUE(j.at("ok").get<bool>());
+  EXPECT_TRUE(j.at("clean_close").get<bool>());
+  EXPECT_TRUE(j.at("accounted").get<bool>());
+  EXPECT_EQ(j.at("received"), j.at("written"));
+  EXPECT_EQ(j.at("stream_received"), j.at("written"));
+  EXPECT_EQ(j.at("written"), 10000);
+  EXPECT_EQ(j.at("dropped"), 0);
+  EXPECT_EQ(j.at("engine_dropped"), 0);  // as fast as possible the engine waits, never drops
+  EXPECT_EQ(j.at("device_lost"), 0);
+  EXPECT_EQ(j.at("unwritten"), 0);
+  EXPECT_EQ(j.at("bytes").get<std::uint64_t>(), slurp(hxs).size());
+  // No start time in the header: the same seed gives the same file.
+  EXPECT_EQ(io::read_recording(hxs).header.start_time_utc, "");
+}
+
+TEST(Simulate, SlowConsumerLossesAreTheDevicesInTheEngineStatistics) {
+  const CliRun r = helixscan(
+      "simulate --scene flat-board --sampling-time 2 --sample-rate 20000 --buffer-size 5000 "
+      "--consumer-rate 8000 -o " +
+      temp("slow-engine.hxs") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j.at("device_lost").get<std::uint64_t>(), 0u);
+  EXPECT_EQ(j.at("device_lost"), j.at("dropped"));
+  EXPECT_EQ(j.at("engine_dropped"), 0);
+  EXPECT_EQ(j.at("stream_received").get<std::uint64_t>(), 40000u);
+  EXPECT_TRUE(j.at("accounted").get<bool>());
+}
+
 TEST(Simulate, InvalidParametersExitTwoNamingTheFlag) {
   CliRun r = helixscan("simulate --scene flat-board --sample-rate 60000 -o " + temp("x.hxs"));
   EXPECT_EQ(r.exit_code, 2);

@@ -35,6 +35,34 @@ TEST(AcquisitionParams, SamplingTimeFromVerticalRange) {
   EXPECT_DOUBLE_EQ(sampling_time_for_vertical_range_s(60, 90, thesis_factor), 40.0);
 }
 
+TEST(AcquisitionParams, SamplingTimeRuleDerivesOnlyWhatWasNotGiven) {
+  AcquisitionParams p;
+  p.vertical_range_deg = 60;
+  p.mirror_speed_deg_min = 90;
+  p.sampling_time_s = 7;
+  apply_sampling_time_rule(p, /*sampling_time_given=*/true, default_rig_profile(), "--x");
+  EXPECT_DOUBLE_EQ(p.sampling_time_s, 7.0);  // given: stands, even if it sweeps another range
+  apply_sampling_time_rule(p, false, default_rig_profile(), "--x");
+  EXPECT_DOUBLE_EQ(p.sampling_time_s, 20.0);  // 60° of beam at 90 °/min (2.4.10)
+  RigProfile thesis_factor;
+  thesis_factor.elevation_per_mirror_deg = 1.0;
+  apply_sampling_time_rule(p, false, thesis_factor, "--x");
+  EXPECT_DOUBLE_EQ(p.sampling_time_s, 40.0);
+
+  p.mirror_speed_deg_min = 0;
+  try {
+    apply_sampling_time_rule(p, false, default_rig_profile(), "sampling_time_s");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--mirror-speed"), std::string::npos) << m;
+    EXPECT_NE(m.find("(or give sampling_time_s)"), std::string::npos) << m;
+  }
+  EXPECT_DOUBLE_EQ(p.sampling_time_s, 40.0);  // unchanged by the failed rule
+  apply_sampling_time_rule(p, true, default_rig_profile(), "--x");  // given: no speed needed
+}
+
 TEST(AcquisitionParams, DefaultsAreValid) { EXPECT_EQ(message_of(AcquisitionParams{}), ""); }
 
 TEST(AcquisitionParams, InvalidCombinationsNameTheParameter) {

@@ -21,3 +21,4 @@ set_tests_properties(web_ui PROPERTIES
 add_test(NAME web_page_decoders
   COMMAND ${HELIX_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/web/tests/geometry.test.mjs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+helix_test(test_server_options SOURCES test_server_options.cpp LIBS helix_web)
