@@ -4,8 +4,8 @@
 
 #include "acquire/durable_count.hpp"
 #include "core/error.hpp"
-#include "io/hxs_writer.hpp"
-#include "io/thesis_text.hpp"
+#include "io/hxs/hxs_writer.hpp"
+#include "io/thesis/thesis_text.hpp"
 
 namespace helix::acquire {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "device/device.hpp"
-#include "io/hxs_format.hpp"
+#include "io/hxs/hxs_format.hpp"
 
 namespace helix::acquire {
 
