@@ -37,8 +37,10 @@ void add_param_flags(CLI::App& app, const std::vector<BoundParam>& params, const
             const std::string range =
                 s.kind == ParamKind::choice || s.kind == ParamKind::text ? ""
                                                                          : ", " + describe_range(s);
-            auto* opt =
-                app.add_option("--" + s.flag, *value, help + " (default " + *value + range + ")");
+            // A text without a default (a token) says nothing of one.
+            const std::string note =
+                value->empty() && range.empty() ? "" : " (default " + *value + range + ")";
+            auto* opt = app.add_option("--" + s.flag, *value, help + note);
             if (!s.unit.empty()) opt->type_name(s.unit);
             if (s.kind == ParamKind::choice) opt->check(CLI::IsMember(s.choices));
             if (!group.empty()) opt->group(group);

@@ -8,12 +8,12 @@
 #include <cmath>
 #include <memory>
 
-#include "acquire/device_spec.hpp"
 #include "acquire/measure.hpp"
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
 #include "core/error.hpp"
+#include "device/drivers/catalog.hpp"
 
 namespace helix::cli {
 
@@ -21,11 +21,11 @@ namespace {
 
 struct MeasureArgs {
   std::string what;
-  acquire::DeviceRequest device;
+  drivers::DeviceRequest device;
   acquire::MeasureOptions options;
   acquire::MaxRangeOptions max_range;
+  acquire::WarmupOptions warmup;
   bool wait_warm = false;
-  double timeout_s = acquire::WarmupOptions{}.timeout_s;
   bool json = false;
 };
 
@@ -36,8 +36,7 @@ nlohmann::json temperature(Device& dev, const MeasureArgs& a, std::string& text)
                        dev.rig().temperature_set_point_c);
     return {{"temperature_c", t}, {"set_point_c", dev.rig().temperature_set_point_c}};
   }
-  acquire::WarmupOptions w;
-  w.timeout_s = a.timeout_s;
+  acquire::WarmupOptions w = a.warmup;
   w.params.scanner_speed_deg_s = a.options.params.scanner_speed_deg_s;
   w.params.mirror_speed_deg_min = a.options.params.mirror_speed_deg_min;
   const double start = acquire::measure_temperature_c(dev);
@@ -60,7 +59,7 @@ int run(const MeasureArgs& a) {
     throw Error::usage("--wait-warm",
                        "applies to 'measure temperature' only, not '" + a.what + "'");
   sim::SimOptions::params().validate(a.device.sim);
-  auto dev = acquire::make_device(a.device);
+  auto dev = drivers::make_device(a.device);
   // Every flag is checked whatever is measured (temperature uses only some of them), with the
   // rules every verb shares (min below max range, the rig's limits).
   validate(a.options.params, dev->rig());
@@ -108,22 +107,19 @@ void add_measure_verb(CLI::App& app, VerbResult& result) {
   cmd->add_option("what", a->what, "temperature | mirror-speed | scanner-speed | max-range")
       ->required()
       ->check(CLI::IsMember({"temperature", "mirror-speed", "scanner-speed", "max-range"}));
-  std::string drivers;
-  for (const auto& d : acquire::device_drivers()) drivers += "; " + d;
-  cmd->add_option("--device", a->device.spec, "the device" + drivers)->required();
+  std::string known_drivers;
+  for (const auto& d : drivers::driver_help()) known_drivers += "; " + d;
+  cmd->add_option("--device", a->device.spec, "the device" + known_drivers)->required();
   cmd->add_option("--rig", a->device.rig,
                   "rig profile: ar4000-helical, sick-turntable or a JSON file (default: the device's own)");
   cmd->add_flag("--as-fast-as-possible", a->device.as_fast_as_possible,
                 "sim/replay: no pacing (the measurement runs in device time, not wall time)");
-  add_number_flag(*cmd, a->options.window_s,
-                  {"window_s", "window", "s", "", ParamKind::real, 0, 3600, {}, true},
-                  "seconds of samples to measure over");
+  add_param_flags(*cmd, a->options, acquire::MeasureOptions::table());
   cmd->add_flag("--wait-warm", a->wait_warm,
                 "temperature: sample until the sensor reaches its set point, with progress");
-  add_number_flag(*cmd, a->timeout_s,
-                  {"timeout_s", "timeout", "s", "", ParamKind::real, 0, 1e7, {}, true},
-                  "--wait-warm: device seconds to wait at most");
+  add_param_flags(*cmd, a->warmup, acquire::WarmupOptions::table());
   cmd->add_flag("--json", a->json, "print the result as JSON");
+  add_param_flags(*cmd, a->max_range, acquire::MaxRangeOptions::params(), "Maximum range");
   add_param_flags(*cmd, a->options.params, AcquisitionParams::params(),
                   "Acquisition (a virtual rig's motors follow the speeds)");
   add_param_flags(*cmd, a->device.sim, sim::SimOptions::params(), "Simulator");

@@ -26,7 +26,7 @@ helix_library(web
     routes_process.cpp
     routes_scan_manage.cpp
     server.cpp
-  PUBLIC_DEPS helix_app helix_process helix_acquire helix_io helix_core PkgConfig::HTTPLIB
+  PUBLIC_DEPS helix_app helix_process helix_acquire helix_drivers helix_io helix_core PkgConfig::HTTPLIB
               nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
 )
 # The page is served from the front end's build output (web/package.json "build").

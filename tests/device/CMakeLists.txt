@@ -22,3 +22,5 @@ helix_test(test_sick_cola SOURCES test_sick_cola.cpp sick_emulator.cpp
   LIBS helix_sick nlohmann_json::nlohmann_json)
 helix_test(test_sick_device SOURCES test_sick_device.cpp sick_emulator.cpp
   LIBS helix_sick nlohmann_json::nlohmann_json)
+# The device catalog: every spec prefix, the unknown-prefix message, scene and replay listing.
+helix_test(test_catalog SOURCES test_catalog.cpp LIBS helix_drivers)

@@ -29,3 +29,4 @@ add_test(NAME web_app
 set_tests_properties(web_app PROPERTIES
   ENVIRONMENT "HELIXSCAN_BIN=$<TARGET_FILE:helixscan>;HELIX_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
   TIMEOUT 600 RUN_SERIAL TRUE)
+helix_test(test_server_options SOURCES test_server_options.cpp LIBS helix_web)
