@@ -95,7 +95,8 @@ const ParamTable<MeasureOptions>& MeasureOptions::table() {
   static const ParamTable<MeasureOptions> table = [] {
     ParamTable<MeasureOptions> t("measurement");
     t.real("window_s", "window", "s", &MeasureOptions::window_s, 0, 3600,
-           "seconds of samples to measure over");
+           "seconds of samples to measure over")
+        .min_exclusive();
     return t;
   }();
   return table;

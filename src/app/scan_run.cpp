@@ -50,7 +50,7 @@ void read_raw(const ScanInput& in, const process::PreprocessOptions& options, Pr
 /// The stages have nothing to work on, and empty outputs would look like a scan of nothing.
 void require_usable(const ProcessedScan& scan) {
   if (scan.pre) {
-    const PreprocessResult& p = *scan.pre;
+    const process::PreprocessResult& p = *scan.pre;
     if (p.points > 0) return;
     std::string why = std::to_string(p.input_samples) + " samples read";
     if (p.input_samples > 0)

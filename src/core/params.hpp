@@ -122,6 +122,12 @@ class ParamTable {
                m);
   }
 
+  /// The last entry's range excludes its minimum: (min, max] ("a window of 0 s" is no window).
+  ParamTable& min_exclusive() {
+    entries_.back().spec.min_exclusive = true;
+    return *this;
+  }
+
   const std::string& owner() const { return owner_; }
   const std::vector<Entry>& entries() const { return entries_; }
 

@@ -88,7 +88,7 @@ nlohmann::json DeviceSession::open(const nlohmann::json& body) {
   if (device_) device_->close();
   device_ = std::move(dev);
   spec_ = spec;
-  sim_ = driver == "sim" ? sim::SimOptions::params().to_json(request.sim) : nlohmann::json(nullptr);
+  sim_ = prefix == "sim" ? sim::SimOptions::params().to_json(request.sim) : nlohmann::json(nullptr);
   fast_ = request.as_fast_as_possible;
   return status_locked();
 }

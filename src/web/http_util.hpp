@@ -35,4 +35,11 @@ nlohmann::json member_object(const nlohmann::json& j, const std::string& key);
 /// The path parameter `i` of the route's regex (1-based).
 std::string path_match(const httplib::Request& req, std::size_t i);
 
+/// `s` in ASCII lower case (header values and names compare case-insensitively).
+inline std::string ascii_lower(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
 }  // namespace helix::web

@@ -23,16 +23,10 @@ std::string cookie_value(const std::string& header, const std::string& name) {
   return {};
 }
 
-/// `s` in lower case (header values compare case-insensitively).
-std::string lower(std::string s) {
-  for (char& c : s)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return s;
-}
 
 /// The media type of a Content-Type value: "application/json; charset=utf-8" → "application/json".
 std::string media_type(const std::string& content_type) {
-  std::string t = lower(content_type.substr(0, content_type.find(';')));
+  std::string t = ascii_lower(content_type.substr(0, content_type.find(';')));
   const auto first = t.find_first_not_of(" \t");
   const auto last = t.find_last_not_of(" \t");
   return first == std::string::npos ? "" : t.substr(first, last - first + 1);
@@ -124,27 +118,30 @@ bool admit_state_change(const httplib::Request& req, httplib::Response& res) {
     send_error(res, status, kind, where, message);
     return false;
   };
-  const std::string host = lower(req.get_header_value("Host"));
+  const std::string host = ascii_lower(req.get_header_value("Host"));
   if (req.has_header("Origin")) {
-    const std::string origin = lower(req.get_header_value("Origin"));
+    const std::string origin = ascii_lower(req.get_header_value("Origin"));
     if (origin != "http://" + host && origin != "https://" + host)
       return refuse(403, "forbidden", "Origin",
                     "a request from '" + req.get_header_value("Origin") +
                         "' may not change this server's state (only its own pages may)");
   }
   if (req.has_header("Sec-Fetch-Site")) {
-    const std::string site = lower(req.get_header_value("Sec-Fetch-Site"));
+    const std::string site = ascii_lower(req.get_header_value("Sec-Fetch-Site"));
     if (site != "same-origin" && site != "none")
       return refuse(403, "forbidden", "Sec-Fetch-Site",
                     "a " + site + " request may not change this server's state");
   }
-  if (lower(req.get_header_value("Transfer-Encoding")).find("chunked") != std::string::npos)
+  if (ascii_lower(req.get_header_value("Transfer-Encoding")).find("chunked") != std::string::npos)
     return refuse(411, "usage", "Transfer-Encoding",
                   "chunked request bodies are not accepted: send Content-Length (at most 1 MiB)");
+  // JSON everywhere but the one request whose body is a file: the scans manager's import.
+  const std::string expected =
+      req.path == "/api/scans/import" ? "application/octet-stream" : "application/json";
   if ((req.method == "POST" || req.method == "PUT" || req.method == "PATCH") &&
-      media_type(req.get_header_value("Content-Type")) != "application/json")
+      media_type(req.get_header_value("Content-Type")) != expected)
     return refuse(415, "usage", "Content-Type",
-                  "expected Content-Type application/json, got '" +
+                  "expected Content-Type " + expected + ", got '" +
                       req.get_header_value("Content-Type") + "'");
   return true;
 }

@@ -29,11 +29,6 @@ std::string mime_of(const fs::path& p) {
   return "application/octet-stream";
 }
 
-std::string lower(std::string s) {
-  for (char& c : s)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return s;
-}
 
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t");
@@ -45,7 +40,7 @@ std::string trim(const std::string& s) {
 /// The q-value of `coding` in an Accept-Encoding header: -1 when not listed (nor `*`).
 double q_of(const std::string& header, const std::string& coding) {
   double star = -1, named = -1;
-  std::stringstream in(lower(header));
+  std::stringstream in(ascii_lower(header));
   std::string item;
   while (std::getline(in, item, ',')) {
     const auto semi = item.find(';');

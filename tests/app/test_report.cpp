@@ -15,8 +15,8 @@ TEST(Report, HasTheSchemaKeysOfSpec41WithTheirTypes) {
     s[i].range_m = 1.5;
   }
   const auto pre = preprocess(s, default_rig_profile());
-  const auto j = make_report({"scan.txt", "thesis-text", 4, 0, 0}, default_rig_profile(), pre,
-                             {{"read", 1.5}, {"preprocess", 0.25}});
+  const auto j = make_report({"scan.txt", "thesis-text", 4, 0, 0, std::nullopt},
+                             default_rig_profile(), pre, {{"read", 1.5}, {"preprocess", 0.25}});
   EXPECT_EQ(j["schema"], "helixscan.report/1");
   EXPECT_EQ(j["input"]["path"], "scan.txt");
   EXPECT_EQ(j["input"]["format"], "thesis-text");

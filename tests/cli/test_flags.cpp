@@ -158,7 +158,7 @@ TEST(Flags, CrossFlagRulesBlameTheFlagThatDecides) {
             "--min-range"},
            {{"measure", "temperature", "--device", "sim:flat-board", "--window", "0"}, "--window"},
            {{"plan", "--scanner-speed", "460", "--mirror-speed", "90", "--vertical-range", "60",
-             "--range", "0"},
+             "--range", "-1"},  // 0 is "at --max-range" (the planner's default)
             "--range"},
        }) {
     const auto [code, err] = run_verb(c.args);

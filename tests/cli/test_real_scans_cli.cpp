@@ -107,7 +107,7 @@ TEST(RealScansCli, ConvertToARawFormatIsExit2) {
   for (const char* ext : {"txt", "hxs"}) {
     const CliRun r = helixscan("convert " + kOuster + " -o " + dir + "/out." + ext);
     EXPECT_EQ(r.exit_code, 2) << ext;
-    EXPECT_NE(r.err.find("converts to .ply, .obj, .pcd, .xyz or .csv"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("converts to .ply, .obj, .pcd, .xyz, .csv or .las"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/out." + ext));
   }
 }

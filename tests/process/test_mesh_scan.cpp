@@ -14,7 +14,7 @@
 #include "mesh_fixtures.hpp"
 #include "process/mesh/scan_scale.hpp"
 #include "process/pipeline.hpp"
-#include "process/triangulate.hpp"
+#include "process/mesh/triangulate.hpp"
 #include "shared_data.hpp"
 
 namespace helix::process {

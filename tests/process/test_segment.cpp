@@ -26,8 +26,17 @@ using testing::SynthScene;
 constexpr double kDeg = std::numbers::pi / 180.0;
 const char* const kMethods[] = {"constant", "dietmayer", "santos", "lee", "abd"};
 
-SegmentOptions with_method(const std::string& m) {
+// These scenes are a few planes and nothing else, so by the scale rule (a plane reaching 0.3 of
+// the scan's extent is environment) every plane would be; they test the splitting, so the
+// environment is decided by env_min_extent_m alone (test_segment_real checks the scale rule).
+SegmentOptions scene_options() {
   SegmentOptions o;
+  o.env_extent_fraction = 1.0;
+  return o;
+}
+
+SegmentOptions with_method(const std::string& m) {
+  SegmentOptions o = scene_options();
   o.method = m;
   return o;
 }
@@ -163,7 +172,10 @@ TEST(Segment, NoisyCellsNeverJoinAndInvalidCellsHaveNoId) {
   auto valid = g.get<std::uint8_t>(channel::kValid);
   for (std::size_t i = 0; i < g.rows(); ++i) noisy[g.index(i, 30)] = 1;  // a noisy column
   valid[g.index(5, 5)] = 0;
+  // The plane fills the whole scan, so by the scale rule it would be one environment plane
+  // (both halves merged); this test is about the cells, so no environment.
   SegmentOptions o;
+  o.env_max_planes = 0;
   const SegmentResult r = segment(g, o);
   ASSERT_EQ(r.objects.size(), 2u);  // the column cuts the plane in two
   const auto seg = g.get<std::int32_t>(channel::kSegment);
@@ -351,7 +363,7 @@ TEST(SegmentSpec, RejectsWhatItCannotUse) {
 
 TEST(SegmentOptionsTable, DescribesEveryParameterWithItsDefault) {
   const auto d = SegmentOptions::params().describe();
-  EXPECT_EQ(d.size(), 13u);
+  EXPECT_EQ(d.size(), 14u);  // with env_extent_fraction (the scale rule)
   EXPECT_EQ(d[0].at("key"), "method");
   EXPECT_EQ(d[0].at("default"), "constant");
   SegmentOptions o;

@@ -28,7 +28,9 @@ TEST(StageRegistry, EveryStageOnceInRunOrderByName) {
     EXPECT_EQ(find_stage(def.name), &def);
     EXPECT_EQ(stage_from_name(def.name), def.stage);
     EXPECT_EQ(stage_name(def.stage), def.name);
-    if (def.needs) EXPECT_LT(*def.needs, def.stage) << def.name << " needs a later stage";
+    if (def.needs) {
+      EXPECT_LT(*def.needs, def.stage) << def.name << " needs a later stage";
+    }
     // A stage with options has a help group for its flags and its table's owner is its name
     // (the web's GET /api/params key, the CLI's "given flags" record); one without says why.
     if (def.params) {

@@ -12,7 +12,7 @@ namespace helix::process {
 
 const ParamTable<LineFitOptions>& LineFitOptions::params() {
   static const ParamTable<LineFitOptions> table = [] {
-    ParamTable<LineFitOptions> t("line fit");
+    ParamTable<LineFitOptions> t("line_fit");
     t.choice("method", "line-fit-method", &LineFitOptions::method, {"orthogonal", "thesis"},
              "orthogonal (total least squares, any orientation) or the thesis' z = a0 + a1·x");
     t.integer("min_points", "line-min-points", "", &LineFitOptions::min_points, 2, 1e9,

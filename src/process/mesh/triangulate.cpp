@@ -24,7 +24,7 @@ const ParamTable<TriangulateOptions>& TriangulateOptions::params() {
              "noise; thesis = Eqs. 3.32-3.34 with horconst/verconst/diaconst");
     t.real("max_incidence_deg", "max-incidence", "deg", &TriangulateOptions::max_incidence_deg, 1,
            89, "scan thresholds: surfaces seen up to this angle from head-on are meshed");
-    t.real("noise_sigmas", "noise-sigmas", "", &TriangulateOptions::noise_sigmas, 0, 100,
+    t.real("noise_sigmas", "mesh-noise-sigmas", "", &TriangulateOptions::noise_sigmas, 0, 100,
            "scan thresholds: a range step within this many noise sigmas (of a difference of two "
            "readings) is a surface, not a jump");
     t.real("horconst", "horconst", "", &TriangulateOptions::horconst, 0, 1e6,

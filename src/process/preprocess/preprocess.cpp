@@ -122,7 +122,7 @@ PreprocessResult run_passes(std::span<const Sample> samples, const RigProfile& r
       const Sample& s = samples[i];
       if (!placeable(s, counts)) {
         ++c.unplaced;
-        c.damaged += is_damaged(s) ? 1 : 0;
+        c.damaged += is_damaged(s) ? 1u : 0u;
         continue;
       }
       if (started && s.raw_e1 < previous) ++tour;  // a new tour starts where RawE1 wraps
