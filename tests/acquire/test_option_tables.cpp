@@ -57,7 +57,7 @@ TEST(OptionTables, DefaultsAreValid) {
 TEST(OptionTables, OutOfRangeValuesNameTheFlagAndTheRange) {
   MeasureOptions m;
   m.window_s = -1;
-  EXPECT_NE(message_of(MeasureOptions::table(), m).find("(--window) is -1, expected [0, 3600] s"),
+  EXPECT_NE(message_of(MeasureOptions::table(), m).find("(--window) is -1, expected (0, 3600] s"),
             std::string::npos)
       << message_of(MeasureOptions::table(), m);
   m.window_s = 3601;

@@ -161,9 +161,19 @@ async function sampleFast(seconds, mirrorDegMin = 95) {
   await page.fill('#acq-sampling_time_s', String(seconds));
   await page.fill('#acq-mirror_speed_deg_min', String(mirrorDegMin));
   await page.waitForFunction(() => !document.querySelector('#start-sampling').disabled);
+  const acquisition = async () => (await fetch(`${server.base}/api/acquisition`)).json();
+  const before = (await acquisition()).scan;
   await page.click('#start-sampling');
+  // The summary of an earlier acquisition also starts with "finished": wait for this one's scan.
+  const deadline = Date.now() + 120000;
+  let now = await acquisition();
+  while ((now.running || now.scan === before) && Date.now() < deadline) {
+    await new Promise((r) => setTimeout(r, 100));
+    now = await acquisition();
+  }
+  assert.notEqual(now.scan, before, 'a new acquisition finished');
   await page.waitForFunction(() => document.querySelector('#sampling-summary').textContent.startsWith('finished'), null, { timeout: 120000 });
-  return (await (await fetch(`${server.base}/api/acquisition`)).json()).scan;
+  return now.scan;
 }
 
 let scanA;
