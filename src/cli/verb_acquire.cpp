@@ -157,7 +157,7 @@ int run_acquire(AcquireRequest& r) {
 }  // namespace
 
 void add_acquire_verb(CLI::App& app, VerbResult& result) {
-  auto r = std::make_shared<AcquireRequest>();
+  auto r = result.keep(std::make_shared<AcquireRequest>());
   CLI::App* cmd = app.add_subcommand(
       "acquire",
       "Record one sampling session from a device into a .hxs recording, losing nothing (every "

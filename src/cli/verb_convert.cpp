@@ -168,7 +168,7 @@ int run_convert(const ConvertArgs& args) {
 }  // namespace
 
 void add_convert_verb(CLI::App& app, VerbResult& result) {
-  auto args = std::make_shared<ConvertArgs>();
+  auto args = result.keep(std::make_shared<ConvertArgs>());
   CLI::App* sub = app.add_subcommand(
       "convert",
       "Convert between formats: a raw scan (.hxs, thesis text) to points (.ply .obj .pcd .xyz "

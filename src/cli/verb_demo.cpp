@@ -55,7 +55,7 @@ int run_demo(DemoRequest& d) {
 }  // namespace
 
 void add_demo_verb(CLI::App& app, VerbResult& result) {
-  auto d = std::make_shared<DemoRequest>();
+  auto d = result.keep(std::make_shared<DemoRequest>());
   d->simulate.scene = "two-objects";
   // The acquisition of the thesis' case studies (chapter 4): mirror 100 °/min, scanner 450 °/s,
   // 15 000 samples/s, buffer 800 000, callback threshold 1000, sampling time 10 s — which is a

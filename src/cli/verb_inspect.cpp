@@ -231,7 +231,7 @@ int inspect(const InspectOptions& o) {
 }  // namespace
 
 void add_inspect_verb(CLI::App& app, VerbResult& result) {
-  auto options = std::make_shared<InspectOptions>();
+  auto options = result.keep(std::make_shared<InspectOptions>());
   CLI::App* cmd = app.add_subcommand(
       "inspect",
       "Describe a file; for a recording: header, chunks, samples, gaps, and what a cut "

@@ -99,7 +99,7 @@ int run(const MeasureArgs& a) {
 }  // namespace
 
 void add_measure_verb(CLI::App& app, VerbResult& result) {
-  auto a = std::make_shared<MeasureArgs>();
+  auto a = result.keep(std::make_shared<MeasureArgs>());
   CLI::App* cmd = app.add_subcommand(
       "measure",
       "Measure before sampling (2.4.2-2.4.5): sensor temperature (--wait-warm: until its set "

@@ -22,7 +22,7 @@ struct PlanArgs {
 }  // namespace
 
 void add_plan_verb(CLI::App& app, VerbResult& result) {
-  auto a = std::make_shared<PlanArgs>();
+  auto a = result.keep(std::make_shared<PlanArgs>());
   CLI::App* cmd = app.add_subcommand(
       "plan",
       "Plan a scan: sampling time, the sample rate the scanner speed needs (speed-ripple model, "

@@ -12,8 +12,8 @@
 namespace helix::cli {
 
 void add_process_verb(CLI::App& app, VerbResult& result) {
-  auto args = std::make_shared<ProcessRequest>();
-  auto json = std::make_shared<bool>(false);
+  auto args = result.keep(std::make_shared<ProcessRequest>());
+  auto json = result.keep(std::make_shared<bool>(false));
   CLI::App* sub = app.add_subcommand(
       "process",
       "Process a scan into report.json, points.ply (noise flag and segment filled), mesh.ply, "

@@ -13,8 +13,8 @@
 namespace helix::cli {
 
 void add_register_verb(CLI::App& app, VerbResult& result) {
-  auto args = std::make_shared<app::RegisterRequest>();
-  auto json = std::make_shared<bool>(false);
+  auto args = result.keep(std::make_shared<app::RegisterRequest>());
+  auto json = result.keep(std::make_shared<bool>(false));
   CLI::App* sub = app.add_subcommand(
       "register",
       "Register scans into the first one's frame (point-to-plane ICP, coarse to fine; a pose "

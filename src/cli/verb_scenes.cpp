@@ -53,8 +53,8 @@ int show_scene(const std::string& name_or_path, bool json) {
 void add_scenes_verb(CLI::App& app, VerbResult& result) {
   auto* cmd =
       app.add_subcommand("scenes", "List the built-in scenes, or show one scene's surfaces");
-  auto scene = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
+  auto scene = result.keep(std::make_shared<std::string>());
+  auto json = result.keep(std::make_shared<bool>(false));
   cmd->add_option("scene", *scene, "a built-in scene name or a scene file (.json) to show");
   cmd->add_flag("--json", *json, "print JSON instead of text");
   cmd->callback([&result, scene, json] {

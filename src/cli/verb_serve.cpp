@@ -25,7 +25,7 @@ void on_serve_interrupt(int) {
 }  // namespace
 
 void add_serve_verb(CLI::App& app, VerbResult& result) {
-  auto o = std::make_shared<web::ServerOptions>();
+  auto o = result.keep(std::make_shared<web::ServerOptions>());
   CLI::App* sub = app.add_subcommand(
       "serve", "Start the web application (device, measurements, sampling, processing, 3D view)");
   add_param_flags(*sub, *o, web::ServerOptions::params());

@@ -13,8 +13,8 @@
 namespace helix::cli {
 
 void add_simulate_verb(CLI::App& app, VerbResult& result) {
-  auto o = std::make_shared<SimulateRequest>();
-  auto json = std::make_shared<bool>(false);
+  auto o = result.keep(std::make_shared<SimulateRequest>());
+  auto json = result.keep(std::make_shared<bool>(false));
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Scan a scene on the virtual rig (motors, encoders, HSIF card, library layer, sensor "

@@ -3,11 +3,26 @@
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
+#include <vector>
+
 namespace helix::cli {
 
 /// Where a verb stores its exit code once CLI11 has run its callback.
 struct VerbResult {
   int exit_code = 0;
+
+  /// Keeps a verb's parsed options alive as long as this result (main's, or a test's that
+  /// replaces the verbs' callbacks): CLI11's options write into them, so they must outlive the
+  /// callback that reads them.
+  template <class T>
+  std::shared_ptr<T> keep(std::shared_ptr<T> options) {
+    kept_.push_back(options);
+    return options;
+  }
+
+ private:
+  std::vector<std::shared_ptr<void>> kept_;
 };
 
 /// Every verb below, in that order (cli/verbs.cpp): main's app, and the tests that walk its flags.
